@@ -1,0 +1,44 @@
+// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular2D(vec2 P)                 jitter 1.0
+//   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
+// Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+#include "cellular-hash.glsl"
+#include "cellular-sort.glsl"
+#ifndef CELLULAR_2D_GLSL
+#define CELLULAR_2D_GLSL
+
+// Squared distances from Pf to the feature points of the column of cells at x offset i
+// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1). hx is the column's x hash.
+vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
+  vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 left = cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
+  vec3 middle = cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
+  vec3 right = cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
+
+#endif

@@ -1,0 +1,54 @@
+// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular3D(vec3 P)                 jitter 1.0
+//   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
+// Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+#include "cellular-hash.glsl"
+#include "cellular-sort.glsl"
+#ifndef CELLULAR_3D_GLSL
+#define CELLULAR_3D_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's hash.
+vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter) {
+  vec3 h = cellularPermute(hxy + Piz + k);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - j + jitter * oy;
+  vec3 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular3D(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec3 d0 = cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter);
+  vec3 d1 = cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter));
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif

@@ -1,0 +1,53 @@
+// Argument checks that run before any GL call, each with a message that says what was
+// wrong and what is allowed.
+
+export class CellularError extends Error {
+  constructor(message) {
+    super(`webgl-cellular: ${message}`);
+    this.name = 'CellularError';
+  }
+}
+
+const describe = (value) =>
+  typeof value === 'string' ? JSON.stringify(value) : Array.isArray(value) ? `[${value}]` : String(value);
+
+/** Throws unless every key of `options` is one of `allowed`. */
+export function checkKeys(options, allowed, what) {
+  if (options === null || typeof options !== 'object') throw new CellularError(`${what} must be an object, got ${describe(options)}`);
+  for (const key of Object.keys(options)) {
+    if (!allowed.includes(key)) throw new CellularError(`unknown option "${key}" for ${what}; allowed: ${allowed.join(', ')}`);
+  }
+}
+
+/** Throws unless `value` is one of the keys of `table`. */
+export function checkChoice(value, table, what) {
+  if (typeof value !== 'string' || !Object.hasOwn(table, value)) {
+    throw new CellularError(`unknown ${what} ${describe(value)}; use one of ${Object.keys(table).join(', ')}`);
+  }
+}
+
+/** Throws unless `value` is a finite number in [min, max]. */
+export function checkNumber(value, what, min = -Infinity, max = Infinity) {
+  if (typeof value !== 'number' || !Number.isFinite(value)) throw new CellularError(`${what} must be a finite number, got ${describe(value)}`);
+  if (value < min || value > max) {
+    const range = max === Infinity ? `at least ${min}` : min === -Infinity ? `at most ${max}` : `in [${min}, ${max}]`;
+    throw new CellularError(`${what} must be ${range}, got ${value}`);
+  }
+}
+
+/** Throws unless `value` is a positive integer no larger than `max`. */
+export function checkSize(value, what, max) {
+  if (!Number.isInteger(value) || value < 1 || value > max) throw new CellularError(`${what} must be an integer in [1, ${max}], got ${describe(value)}`);
+}
+
+/** Throws unless `gl` is a live WebGL2 context. Makes no GL call but isContextLost(). */
+export function checkWebGL2(gl) {
+  if (gl === null || typeof gl !== 'object' || typeof gl.getParameter !== 'function') {
+    throw new CellularError(`expected a WebGL2RenderingContext, got ${describe(gl)}`);
+  }
+  // RGBA32F and createVertexArray exist on WebGL2 contexts only (headless-gl included).
+  if (gl.RGBA32F === undefined || typeof gl.createVertexArray !== 'function') {
+    throw new CellularError('this is a WebGL1 context; webgl-cellular needs WebGL2 (canvas.getContext("webgl2"))');
+  }
+  if (gl.isContextLost()) throw new CellularError('the WebGL2 context is lost; wait for "webglcontextrestored" and create the program again');
+}

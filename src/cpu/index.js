@@ -1,0 +1,86 @@
+// webgl-cellular/cpu: the four cellular functions on the CPU, with float32 semantics, and
+// an exact brute-force search over the same feature points. Works in Node and browsers.
+import { search2D, search3D } from './search.js';
+import { centredOffset2D, shiftedOffset2D } from './feature-points.js';
+
+/**
+ * cellular2D on the CPU: F1 and F2 over a 3x3 cell search, as the GLSL computes them.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular2D(x, y, jitter = 1) {
+  return search2D(x, y, jitter, centredOffset2D, -1, 1);
+}
+
+/**
+ * cellular2x2 on the CPU: F1 and F2 over a 2x2 cell search (F2 approximate).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=0.8] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular2x2(x, y, jitter = 0.8) {
+  return search2D(x, y, jitter, shiftedOffset2D, 0, 1);
+}
+
+/**
+ * cellular3D on the CPU: F1 and F2 over a 3x3x3 cell search.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular3D(x, y, z, jitter = 1) {
+  return search3D(x, y, z, jitter, 0.5, -1, 1);
+}
+
+/**
+ * cellular2x2x2 on the CPU: F1 and F2 over a 2x2x2 cell search (F2 approximate).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=0.8] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular2x2x2(x, y, z, jitter = 0.8) {
+  return search3D(x, y, z, jitter, 0, 0, 1);
+}
+
+const LAYOUTS_2D = { cellular2D: centredOffset2D, cellular2x2: shiftedOffset2D };
+const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0 };
+
+function unknownLayout(layout, allowed) {
+  return new Error(`webgl-cellular: unknown layout ${JSON.stringify(layout)}; use one of ${Object.keys(allowed).join(', ')}`);
+}
+
+/**
+ * The true F1 and F2 of a 2D function's feature points: a brute-force search of the 5x5
+ * cells around P, with the same float32 distances as the fast search.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @param {'cellular2D' | 'cellular2x2'} [layout='cellular2D'] whose feature points to use
+ * @returns {[number, number]} [F1, F2]
+ */
+export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
+  if (!Object.hasOwn(LAYOUTS_2D, layout)) throw unknownLayout(layout, LAYOUTS_2D);
+  return search2D(x, y, jitter, LAYOUTS_2D[layout], -2, 2);
+}
+
+/**
+ * The true F1 and F2 of a 3D function's feature points: a brute-force search of the
+ * 5x5x5 cells around P, with the same float32 distances as the fast search.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @param {'cellular3D' | 'cellular2x2x2'} [layout='cellular3D'] whose feature points to use
+ * @returns {[number, number]} [F1, F2]
+ */
+export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
+  if (!Object.hasOwn(ANCHORS_3D, layout)) throw unknownLayout(layout, ANCHORS_3D);
+  return search3D(x, y, z, jitter, ANCHORS_3D[layout], -2, 2);
+}

@@ -1,0 +1,77 @@
+// The cell search on the CPU. The fast functions and the exact brute force share it: they
+// differ only in which cells they visit, so a point they both see has one distance,
+// bit for bit. The GLSL's min/max network is exact, so plain comparisons give its result.
+import { f32, fract, mod289, permute } from './float32.js';
+import { offset3D } from './feature-points.js';
+
+const offset = new Float64Array(3);
+
+/**
+ * F1 and F2 of the 2D feature points of cells i, j in [from, to] around P's cell, with
+ * anchors at the cell centres and offsets from `offsetOf`.
+ */
+export function search2D(x, y, jitter, offsetOf, from, to) {
+  x = f32(x);
+  y = f32(y);
+  jitter = f32(jitter);
+  const pix = mod289(Math.floor(x));
+  const piy = mod289(Math.floor(y));
+  const pfx = fract(x);
+  const pfy = fract(y);
+  let f1 = Infinity;
+  let f2 = Infinity;
+  for (let i = from; i <= to; i++) {
+    const hx = permute(f32(pix + i));
+    const cx = f32(pfx - (i + 0.5));
+    for (let j = from; j <= to; j++) {
+      offsetOf(permute(f32(f32(hx + piy) + j)), offset);
+      const dx = f32(cx + f32(jitter * offset[0]));
+      const dy = f32(f32(pfy - (j + 0.5)) + f32(jitter * offset[1]));
+      const d = f32(f32(dx * dx) + f32(dy * dy));
+      if (d < f1) {
+        f2 = f1;
+        f1 = d;
+      } else if (d < f2) f2 = d;
+    }
+  }
+  return [f32(Math.sqrt(f1)), f32(Math.sqrt(f2))];
+}
+
+/**
+ * F1 and F2 of the 3D feature points of cells i, j, k in [from, to] around P, with
+ * anchors at `anchor` (0.5: cube centres, 0: lower corners) inside each cube.
+ */
+export function search3D(x, y, z, jitter, anchor, from, to) {
+  x = f32(x);
+  y = f32(y);
+  z = f32(z);
+  jitter = f32(jitter);
+  const pix = mod289(Math.floor(x));
+  const piy = mod289(Math.floor(y));
+  const piz = mod289(Math.floor(z));
+  const px = f32(fract(x) - anchor);
+  const py = f32(fract(y) - anchor);
+  const pz = f32(fract(z) - anchor);
+  let f1 = Infinity;
+  let f2 = Infinity;
+  for (let i = from; i <= to; i++) {
+    const hx = permute(f32(pix + i));
+    const cx = f32(px - i);
+    for (let j = from; j <= to; j++) {
+      const hxy = permute(f32(f32(hx + piy) + j));
+      const cy = f32(py - j);
+      for (let k = from; k <= to; k++) {
+        offset3D(permute(f32(f32(hxy + piz) + k)), offset);
+        const dx = f32(cx + f32(jitter * offset[0]));
+        const dy = f32(cy + f32(jitter * offset[1]));
+        const dz = f32(f32(pz - k) + f32(jitter * offset[2]));
+        const d = f32(f32(f32(dx * dx) + f32(dy * dy)) + f32(dz * dz));
+        if (d < f1) {
+          f2 = f1;
+          f1 = d;
+        } else if (d < f2) f2 = d;
+      }
+    }
+  }
+  return [f32(Math.sqrt(f1)), f32(Math.sqrt(f2))];
+}

@@ -1,0 +1,10 @@
+// webgl-cellular: cellular (Worley) noise for WebGL2. The GLSL snippets by name, and the
+// helpers that build WebGL2 programs around them. The CPU reference is webgl-cellular/cpu.
+export { cellular2D, cellular2x2, cellular3D, cellular2x2x2 } from './generated/glsl.js';
+export { variants, outputs } from './variants.js';
+export { CellularError } from './checks.js';
+export { createProgramFromSources } from './webgl/program.js';
+export { renderProgramSources, sampleProgramSources } from './webgl/sources.js';
+export { createFloatTarget } from './webgl/float-target.js';
+export { createCellularRenderer } from './webgl/renderer.js';
+export { createCellularSampler } from './webgl/sampler.js';

@@ -1,0 +1,22 @@
+// The catalogue the WebGL2 helpers choose from: each function's GLSL, its dimension and
+// default jitter, and the output mappings a view can show.
+import * as glsl from './generated/glsl.js';
+
+/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2'} CellularVariant */
+/** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2'} CellularOutput */
+
+/** Every cellular function: its GLSL source, whether it takes a vec3, its default jitter. */
+export const variants = Object.freeze({
+  cellular2D: Object.freeze({ source: glsl.cellular2D, is3D: false, defaultJitter: 1 }),
+  cellular2x2: Object.freeze({ source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8 }),
+  cellular3D: Object.freeze({ source: glsl.cellular3D, is3D: true, defaultJitter: 1 }),
+  cellular2x2x2: Object.freeze({ source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8 }),
+});
+
+/** Output mappings, each the name of its GLSL function in glsl/program/outputs.glsl. */
+export const outputs = Object.freeze({
+  F1: 'cellularOutputF1',
+  F2: 'cellularOutputF2',
+  'F2-F1': 'cellularOutputF2MinusF1',
+  'F1*F2': 'cellularOutputF1TimesF2',
+});

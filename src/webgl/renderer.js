@@ -1,0 +1,84 @@
+// A ready program that draws one cellular function through one output mapping, to the
+// canvas or to a float target, with scale, offset, jitter and z as uniforms.
+import { CellularError, checkChoice, checkKeys, checkNumber, checkWebGL2 } from '../checks.js';
+import { variants, outputs } from '../variants.js';
+import { createProgramFromSources } from './program.js';
+import { renderProgramSources } from './sources.js';
+import { checkFloatTarget } from './float-target.js';
+
+/**
+ * @typedef {object} RenderParams
+ * @property {number} [scale=1/64] noise units per pixel: P = pixel centre × scale + offset
+ * @property {[number, number]} [offset=[0, 0]] noise coordinate of the target's corner
+ * @property {number} [jitter] in [0, 1]; the function's default when left out
+ * @property {number} [z=0] the z coordinate (or time) of the 3D functions
+ * @property {import('./float-target.js').FloatTarget | null} [target=null] null: the canvas
+ */
+
+/**
+ * @typedef {object} CellularRenderer
+ * @property {import('../variants.js').CellularVariant} variant
+ * @property {import('../variants.js').CellularOutput} output
+ * @property {WebGLProgram} program
+ * @property {(params?: RenderParams) => void} render draws one full-screen triangle
+ * @property {() => void} dispose deletes the program and vertex array
+ */
+
+const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'target'];
+
+/**
+ * Builds the program for one cellular function and output mapping.
+ * @param {WebGL2RenderingContext} gl
+ * @param {{ variant?: import('../variants.js').CellularVariant, output?: import('../variants.js').CellularOutput }} [options]
+ * @returns {CellularRenderer}
+ */
+export function createCellularRenderer(gl, options = {}) {
+  checkWebGL2(gl);
+  checkKeys(options, ['variant', 'output'], 'createCellularRenderer');
+  const { variant = 'cellular2D', output = 'F1' } = options;
+  checkChoice(variant, variants, 'variant');
+  checkChoice(output, outputs, 'output');
+
+  const program = createProgramFromSources(gl, renderProgramSources(variant, output));
+  const vertexArray = gl.createVertexArray();
+  const uniform = (name) => gl.getUniformLocation(program, name);
+  const locations = { scale: uniform('u_scale'), offset: uniform('u_offset'), jitter: uniform('u_jitter'), z: uniform('u_z') };
+  let disposed = false;
+
+  return {
+    variant,
+    output,
+    program,
+    render(params = {}) {
+      if (disposed) throw new CellularError(`render() on the disposed renderer "${variant} ${output}"`);
+      checkKeys(params, RENDER_KEYS, 'render');
+      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, target = null } = params;
+      checkNumber(scale, 'scale', Number.MIN_VALUE);
+      if (!Array.isArray(offset) || offset.length !== 2) throw new CellularError(`offset must be [x, y], got ${JSON.stringify(offset)}`);
+      checkNumber(offset[0], 'offset[0]');
+      checkNumber(offset[1], 'offset[1]');
+      checkNumber(jitter, 'jitter', 0, 1);
+      checkNumber(z, 'z');
+      if (target !== null) checkFloatTarget(target, gl);
+      checkWebGL2(gl);
+
+      gl.bindFramebuffer(gl.FRAMEBUFFER, target ? target.framebuffer : null);
+      gl.viewport(0, 0, target ? target.width : gl.drawingBufferWidth, target ? target.height : gl.drawingBufferHeight);
+      gl.useProgram(program);
+      gl.uniform1f(locations.scale, scale);
+      gl.uniform2f(locations.offset, offset[0], offset[1]);
+      gl.uniform1f(locations.jitter, jitter);
+      gl.uniform1f(locations.z, z);
+      gl.bindVertexArray(vertexArray);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      gl.bindVertexArray(null);
+      if (target) gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    },
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      gl.deleteVertexArray(vertexArray);
+      gl.deleteProgram(program);
+    },
+  };
+}

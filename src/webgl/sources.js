@@ -1,0 +1,37 @@
+// Assembles the complete GLSL ES 3.00 sources of the helpers' programs from glsl/.
+import { programTemplates } from '../generated/glsl.js';
+import { variants, outputs } from '../variants.js';
+
+const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
+
+/** The full-screen triangle's vertex shader. */
+export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
+
+function defines(variant) {
+  return [`#define CELLULAR_FUNCTION ${variant}`, ...(variants[variant].is3D ? ['#define CELLULAR_3D'] : [])];
+}
+
+/**
+ * Sources of the program that draws `variant` through the output mapping `output`.
+ * @param {import('../variants.js').CellularVariant} variant
+ * @param {import('../variants.js').CellularOutput} output
+ */
+export function renderProgramSources(variant, output) {
+  const fragment = [
+    HEADER + variants[variant].source,
+    programTemplates['outputs.glsl'],
+    ...defines(variant),
+    `#define CELLULAR_OUTPUT ${outputs[output]}`,
+    programTemplates['render.frag'],
+  ].join('\n');
+  return { name: `${variant} ${output}`, vertex: vertexSource, fragment };
+}
+
+/**
+ * Sources of the program that evaluates `variant` at points read from a texture.
+ * @param {import('../variants.js').CellularVariant} variant
+ */
+export function sampleProgramSources(variant) {
+  const fragment = [HEADER + variants[variant].source, ...defines(variant), programTemplates['sample.frag']].join('\n');
+  return { name: `${variant} sampler`, vertex: vertexSource, fragment };
+}
