@@ -430,9 +430,9 @@ float cellularOutputF2MinusF1(vec2 F) { return F.y - F.x; }
 float cellularOutputF1TimesF2(vec2 F) { return F.x * F.y; }
 `,
   "render.frag": /* glsl */ `// The fragment shader around one cellular function. The JS helper defines, before this:
-//   CELLULAR_FUNCTION   the function's name
-//   CELLULAR_3D         when it takes a vec3
-//   CELLULAR_OUTPUT     the name of an output mapping from outputs.glsl
+//   CELLULAR_VALUE(P, jitter)  the value to show at P, e.g. cellularOutputF1(cellular2D(P, jitter))
+//   CELLULAR_3D                when the function takes a vec3
+//   CELLULAR_COLOR(value)      optional: the colour of a value; grey by default
 // P = gl_FragCoord.xy * u_scale + u_offset, and z = u_z for the 3D functions.
 uniform float u_scale;
 uniform vec2 u_offset;
@@ -441,14 +441,18 @@ uniform float u_z;
 
 out vec4 cellularColor;
 
+#ifndef CELLULAR_COLOR
+#define CELLULAR_COLOR(value) vec4(vec3(value), 1.0)
+#endif
+
 void main() {
   vec2 xy = gl_FragCoord.xy * u_scale + u_offset;
 #ifdef CELLULAR_3D
-  vec2 F = CELLULAR_FUNCTION(vec3(xy, u_z), u_jitter);
+  vec3 P = vec3(xy, u_z);
 #else
-  vec2 F = CELLULAR_FUNCTION(xy, u_jitter);
+  vec2 P = xy;
 #endif
-  cellularColor = vec4(vec3(CELLULAR_OUTPUT(F)), 1.0);
+  cellularColor = CELLULAR_COLOR(CELLULAR_VALUE(P, u_jitter));
 }
 `,
   "sample.frag": /* glsl */ `// Evaluates one cellular function at points read from an RGBA32F texture, one texel per

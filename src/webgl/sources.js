@@ -21,7 +21,7 @@ export function renderProgramSources(variant, output) {
     HEADER + variants[variant].source,
     programTemplates['outputs.glsl'],
     ...defines(variant),
-    `#define CELLULAR_OUTPUT ${outputs[output]}`,
+    `#define CELLULAR_VALUE(P, jitter) ${outputs[output]}(${variant}(P, jitter))`,
     programTemplates['render.frag'],
   ].join('\n');
   return { name: `${variant} ${output}`, vertex: vertexSource, fragment };
