@@ -6,6 +6,15 @@ const CONTEXT_LINES = 3;
 // "ERROR: 0:12: 'x' : undeclared identifier" (ANGLE, Mesa) or "0(12) : error ..." (others).
 const LOCATION = /^(?:(?:ERROR|WARNING):\s*\d+:(\d+):|\d+\((\d+)\)\s*:)/;
 
+/** Carets under the token the log names in quotes, or under the whole line. */
+function underline(text, entry) {
+  const token = /'([^']+)'/.exec(entry)?.[1];
+  const at = token ? text.indexOf(token) : -1;
+  if (at >= 0) return ' '.repeat(at) + '^'.repeat(token.length);
+  const indent = text.length - text.trimStart().length;
+  return ' '.repeat(indent) + '^'.repeat(Math.max(1, text.trim().length));
+}
+
 /**
  * @param {string} stage 'vertex' or 'fragment'
  * @param {string} name the program's name
@@ -24,10 +33,7 @@ export function formatShaderError(stage, name, source, log) {
     for (let n = Math.max(1, at - CONTEXT_LINES); n <= Math.min(lines.length, at + CONTEXT_LINES); n++) {
       const text = lines[n - 1];
       parts.push(`${n === at ? '>' : ' '} ${String(n).padStart(width)} | ${text}`);
-      if (n === at) {
-        const indent = text.length - text.trimStart().length;
-        parts.push(`  ${' '.repeat(width)} | ${' '.repeat(indent)}${'^'.repeat(Math.max(1, text.trim().length))}`);
-      }
+      if (n === at) parts.push(`  ${' '.repeat(width)} | ${underline(text, entry)}`);
     }
   }
   return parts.join('\n');

@@ -1,0 +1,63 @@
+// Properties of the CPU reference that hold for any correct cellular noise of this kind.
+import { describe, expect, test } from 'vitest';
+import * as cpu from '../src/cpu/index.js';
+import { variants } from '../src/variants.js';
+import { random, randomPoints } from './random.js';
+
+const is3D = (variant) => variants[variant].is3D;
+const evaluate = (variant, p, jitter) => (is3D(variant) ? cpu[variant](p[0], p[1], p[2], jitter) : cpu[variant](p[0], p[1], jitter));
+
+describe.each(Object.keys(variants))('%s', (variant) => {
+  const components = is3D(variant) ? 3 : 2;
+  const points = randomPoints(11, 20000, components, 0, 300);
+  const point = (n) => points.subarray(n * components, (n + 1) * components);
+
+  test('is deterministic', () => {
+    for (let n = 0; n < 2000; n++) expect(evaluate(variant, point(n))).toEqual(evaluate(variant, point(n)));
+  });
+
+  test('0 ≤ F1 ≤ F2, within the documented ranges', () => {
+    const [maxF1, maxF2] = is3D(variant) ? [1.5, 1.8] : [1.3, 1.6];
+    for (const jitter of [0, 0.5, 1]) {
+      for (let n = 0; n < points.length / components; n++) {
+        const [f1, f2] = evaluate(variant, point(n), jitter);
+        if (!(f1 >= 0 && f1 <= f2 && f1 <= maxF1 && f2 <= maxF2)) {
+          throw new Error(`at ${point(n)} jitter ${jitter}: F1 ${f1}, F2 ${f2}`);
+        }
+      }
+    }
+  });
+
+  test('repeats with period 289 on every axis', () => {
+    // Points on a 1/64 grid with |P| < 2^12 are exact in float32 before and after the shift.
+    const next = random(5);
+    for (let n = 0; n < 3000; n++) {
+      const p = Array.from({ length: components }, () => Math.round((next() * 2 - 1) * 2000 * 64) / 64);
+      const here = evaluate(variant, p);
+      for (let axis = 0; axis < components; axis++) {
+        const shifted = p.slice();
+        shifted[axis] += 289;
+        expect(evaluate(variant, shifted)).toEqual(here);
+      }
+    }
+  });
+});
+
+test.each([
+  ['cellular2D', 2],
+  ['cellular3D', 3],
+])('%s F1 equals the brute-force F1 on 10^5 random points', { timeout: 60000 }, (variant, components) => {
+  const exact = components === 2 ? cpu.exactCellular2D : cpu.exactCellular3D;
+  const points = randomPoints(23, 100000, components, 0, 400);
+  let wrong = 0;
+  for (let n = 0; n < 100000; n++) {
+    const p = points.subarray(n * components, (n + 1) * components);
+    if (evaluate(variant, p)[0] !== exact(...p, 1, variant)[0]) wrong++;
+  }
+  expect(wrong).toBe(0);
+});
+
+test('the brute force rejects an unknown layout', () => {
+  expect(() => cpu.exactCellular2D(0, 0, 1, 'cellular3D')).toThrow(/unknown layout "cellular3D"; use one of cellular2D, cellular2x2/);
+  expect(() => cpu.exactCellular3D(0, 0, 0, 1, 'nope')).toThrow(/unknown layout "nope"; use one of cellular3D, cellular2x2x2/);
+});

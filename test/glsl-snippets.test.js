@@ -1,0 +1,65 @@
+// The GLSL snippets as a user pastes them: self-contained, combinable, WebGL1 and WebGL2.
+import { describe, expect, test } from 'vitest';
+import * as glsl from '../src/generated/glsl.js';
+import { createProgramFromSources } from '../src/webgl/program.js';
+import { vertexSource } from '../src/webgl/sources.js';
+import { variants } from '../src/variants.js';
+import { generatedModule } from '../scripts/build-glsl.js';
+import { readFileSync } from 'node:fs';
+import { webgl1, webgl2 } from './gl.js';
+
+const { programTemplates, ...snippets } = glsl;
+const names = Object.keys(snippets);
+
+test('src/generated/glsl.js is up to date with glsl/ (run npm run build:glsl)', () => {
+  const committed = readFileSync(new URL('../src/generated/glsl.js', import.meta.url), 'utf8');
+  expect(committed).toBe(generatedModule());
+});
+
+describe.each(names)('%s', (name) => {
+  const source = snippets[name];
+
+  test('holds no #version, precision or #include line', () => {
+    expect(source).not.toMatch(/^\s*(#version|precision\s|#include)/m);
+  });
+
+  test('defines only CELLULAR_-prefixed macros and cellular-prefixed functions', () => {
+    for (const [, macro] of source.matchAll(/^\s*#define\s+(\w+)/gm)) expect(macro).toMatch(/^CELLULAR_/);
+    for (const [, fn] of source.matchAll(/^\s*(?:float|vec[234]|void|int|ivec[234]|uint|uvec[234]|mat[234])\s+(\w+)\s*\(/gm)) {
+      expect(fn).toMatch(/^cellular/);
+    }
+  });
+
+  test('compiles as GLSL ES 1.00 in a WebGL1 context', () => {
+    const gl = webgl1();
+    const fragment = `precision highp float;\n${source}\nvoid main() { gl_FragColor = vec4(0.0); }\n`;
+    const shader = gl.createShader(gl.FRAGMENT_SHADER);
+    gl.shaderSource(shader, fragment);
+    gl.compileShader(shader);
+    const log = gl.getShaderInfoLog(shader);
+    const ok = gl.getShaderParameter(shader, gl.COMPILE_STATUS);
+    gl.deleteShader(shader);
+    expect(ok, log).toBe(true);
+  });
+});
+
+test('every snippet pasted twice into one WebGL2 shader compiles and links', () => {
+  const gl = webgl2();
+  const calls = Object.entries(variants).map(([name, { is3D }]) => `  sum += ${name}(${is3D ? 'vec3(p, 0.5)' : 'p'}).x;`);
+  const fragment = [
+    '#version 300 es',
+    'precision highp float;',
+    ...names.map((name) => snippets[name]),
+    ...names.map((name) => snippets[name]),
+    'out vec4 color;',
+    'void main() {',
+    '  vec2 p = gl_FragCoord.xy * 0.1;',
+    '  float sum = 0.0;',
+    ...calls,
+    '  color = vec4(sum);',
+    '}',
+  ].join('\n');
+  const program = createProgramFromSources(gl, { vertex: vertexSource, fragment, name: 'all snippets' });
+  gl.deleteProgram(program);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+});
