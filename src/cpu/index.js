@@ -2,6 +2,9 @@
 // an exact brute-force search over the same feature points. Works in Node and browsers.
 import { search2D, search3D } from './search.js';
 import { centredOffset2D, shiftedOffset2D } from './feature-points.js';
+import { periodicSearch2D, periodicSearch3D } from './periodic.js';
+import { sliceSearch2D } from './slice.js';
+import { fractal } from './fractal.js';
 
 /**
  * cellular2D on the CPU: F1 and F2 over a 3x3 cell search, as the GLSL computes them.
@@ -83,4 +86,127 @@ export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
 export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
   if (!Object.hasOwn(ANCHORS_3D, layout)) throw unknownLayout(layout, ANCHORS_3D);
   return search3D(x, y, z, jitter, ANCHORS_3D[layout], -2, 2);
+}
+
+/**
+ * @typedef {object} PeriodicOptions
+ * @property {number[]} [period] integers in [1, 289], one per axis; 289 (untiled) by default
+ * @property {number} [seed=0] an integer in [0, 288]: which independent pattern
+ * @property {'euclidean' | 'manhattan' | 'chebyshev'} [metric='euclidean']
+ */
+
+function checkPeriodic({ period, seed }, axes) {
+  if (period !== undefined && !(Array.isArray(period) && period.length === axes && period.every((p) => Number.isInteger(p) && p >= 1 && p <= 289))) {
+    throw new Error(`webgl-cellular: period must be ${axes} integers in [1, 289], got ${JSON.stringify(period)}`);
+  }
+  if (seed !== undefined && !(Number.isInteger(seed) && seed >= 0 && seed <= 288)) {
+    throw new Error(`webgl-cellular: seed must be an integer in [0, 288], got ${JSON.stringify(seed)}`);
+  }
+}
+
+/**
+ * cellularPeriodic2D on the CPU: cellular2D's 3x3 search, tiling with `period`, under a seed
+ * and a metric, as the GLSL computes it.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number]} [F1, F2] under the metric, float32 values
+ */
+export function cellularPeriodic2D(x, y, jitter = 1, options = {}) {
+  checkPeriodic(options, 2);
+  return periodicSearch2D(x, y, jitter, options, -1, 1);
+}
+
+/**
+ * The true F1 and F2 of cellularPeriodic2D's feature points under its metric (5x5 cells).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1]
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number]}
+ */
+export function exactCellularPeriodic2D(x, y, jitter = 1, options = {}) {
+  checkPeriodic(options, 2);
+  return periodicSearch2D(x, y, jitter, options, -2, 2);
+}
+
+/**
+ * cellularPeriodic3D on the CPU: cellular3D's 3x3x3 search, tiling with `period`, under a
+ * seed and a metric, as the GLSL computes it.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number]} [F1, F2] under the metric, float32 values
+ */
+export function cellularPeriodic3D(x, y, z, jitter = 1, options = {}) {
+  checkPeriodic(options, 3);
+  return periodicSearch3D(x, y, z, jitter, options, -1, 1);
+}
+
+/**
+ * The true F1 and F2 of cellularPeriodic3D's feature points under its metric (5x5x5 cubes).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1]
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number]}
+ */
+export function exactCellularPeriodic3D(x, y, z, jitter = 1, options = {}) {
+  checkPeriodic(options, 3);
+  return periodicSearch3D(x, y, z, jitter, options, -2, 2);
+}
+
+/**
+ * cellularSlice2D on the CPU: cellular2D's points, each displaced in z, 3D distances.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellularSlice2D(x, y, jitter = 1) {
+  return sliceSearch2D(x, y, jitter, -1, 1);
+}
+
+/**
+ * The true F1 and F2 of cellularSlice2D's displaced points (5x5 cells).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1]
+ * @returns {[number, number]}
+ */
+export function exactCellularSlice2D(x, y, jitter = 1) {
+  return sliceSearch2D(x, y, jitter, -2, 2);
+}
+
+/**
+ * @typedef {object} FractalOptions
+ * @property {number} [octaves=4] an integer in [1, 12]
+ * @property {number} [lacunarity=2] frequency factor between octaves
+ * @property {number} [gain=0.5] weight factor between octaves
+ */
+
+/**
+ * cellularFbm on the CPU: the weighted mean of `basis` at point × lacunarity^k, weights gain^k.
+ * @param {(...coordinates: number[]) => number} basis e.g. (x, y) => cellular2D(x, y, 1)[0]
+ * @param {number[]} point [x, y] or [x, y, z]
+ * @param {FractalOptions} [options]
+ * @returns {number} in the basis's range
+ */
+export function cellularFbm(basis, point, options = {}) {
+  return fractal(basis, point, options, false);
+}
+
+/**
+ * cellularRidged on the CPU: as cellularFbm, each octave folded into (1 - clamp(v, 0, 1))².
+ * @param {(...coordinates: number[]) => number} basis
+ * @param {number[]} point [x, y] or [x, y, z]
+ * @param {FractalOptions} [options]
+ * @returns {number} in [0, 1]
+ */
+export function cellularRidged(basis, point, options = {}) {
+  return fractal(basis, point, options, true);
 }

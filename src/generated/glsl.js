@@ -415,6 +415,965 @@ vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
 #endif
 `;
 
+/** GLSL source of `cellularFbm`, self-contained (helpers included, include-guarded). */
+export const cellularFbm = /* glsl */ `// webgl-cellular: cellularFbm, a fractal (fBm) sum of octaves of any cellular function.
+//
+//   float cellularFbm(vec2 P, float jitter, int octaves, float lacunarity, float gain)
+//   float cellularFbm(vec3 P, float jitter, int octaves, float lacunarity, float gain)
+//
+// Octave k is the basis value at P * lacunarity^k, weighted by gain^k; the sum is divided
+// by the sum of the weights. The basis is CELLULAR_FRACTAL_2D / CELLULAR_FRACTAL_3D(P,
+// jitter) (see cellular-fractal.glsl; F1 of cellular2D / cellular3D by default).
+// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12); lacunarity: typically 2; gain: typically
+// 0.5. An integer lacunarity keeps a periodic basis periodic with the same period.
+// Returns a weighted mean of basis values, so it lies in the basis's own range ([0, about
+// 1.3] for the default F1 of cellular2D) and does not drift as octaves are added.
+// Cost: octaves times the basis.
+// webgl-cellular: the octave loop shared by cellularFbm and cellularRidged.
+//
+// The basis is a macro so that any function and any mapping of its F1/F2 can be summed;
+// define it before the first fractal snippet, once per shader:
+//   #define CELLULAR_FRACTAL_2D(P, jitter) (cellular2D(P, jitter).y - cellular2D(P, jitter).x)
+// Defaults: cellular2D(P, jitter).x for vec2 points and cellular3D(P, jitter).x for vec3.
+// CELLULAR_FRACTAL_MAX_OCTAVES (default 12) bounds the loop, as GLSL ES 1.00 requires.
+// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular2D(vec2 P)                 jitter 1.0
+//   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
+// Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2D_GLSL
+#define CELLULAR_2D_GLSL
+
+// Squared distances from Pf to the feature points of the column of cells at x offset i
+// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1). hx is the column's x hash.
+vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
+  vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 left = cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
+  vec3 middle = cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
+  vec3 right = cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
+
+#endif
+// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular3D(vec3 P)                 jitter 1.0
+//   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
+// Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+#ifndef CELLULAR_3D_GLSL
+#define CELLULAR_3D_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's hash.
+vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter) {
+  vec3 h = cellularPermute(hxy + Piz + k);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - j + jitter * oy;
+  vec3 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular3D(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec3 d0 = cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter);
+  vec3 d1 = cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter));
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_FRACTAL_GLSL
+#define CELLULAR_FRACTAL_GLSL
+
+#ifndef CELLULAR_FRACTAL_2D
+#define CELLULAR_FRACTAL_2D(P, jitter) cellular2D(P, jitter).x
+#endif
+#ifndef CELLULAR_FRACTAL_3D
+#define CELLULAR_FRACTAL_3D(P, jitter) cellular3D(P, jitter).x
+#endif
+#ifndef CELLULAR_FRACTAL_MAX_OCTAVES
+#define CELLULAR_FRACTAL_MAX_OCTAVES 12
+#endif
+
+// A ridged octave folds the basis value v, clamped to [0, 1], into (1 - v)^2: 1 where v
+// is 0 (at the feature points for F1, along the edges for F2 - F1), falling off smoothly.
+float cellularFractalOctave(float value, bool ridged) {
+  float r = 1.0 - clamp(value, 0.0, 1.0);
+  return ridged ? r * r : value;
+}
+
+// The weighted mean of the octaves: octave k is the basis at P * lacunarity^k with weight
+// gain^k. At least one octave is summed.
+float cellularFractal(vec2 P, float jitter, int octaves, float lacunarity, float gain, bool ridged) {
+  float sum = 0.0;
+  float weight = 0.0;
+  float amplitude = 1.0;
+  vec2 Q = P;
+  for (int k = 0; k < CELLULAR_FRACTAL_MAX_OCTAVES; k++) {
+    sum += amplitude * cellularFractalOctave(CELLULAR_FRACTAL_2D(Q, jitter), ridged);
+    weight += amplitude;
+    if (k + 1 >= octaves) break;
+    amplitude *= gain;
+    Q *= lacunarity;
+  }
+  return sum / weight;
+}
+
+float cellularFractal(vec3 P, float jitter, int octaves, float lacunarity, float gain, bool ridged) {
+  float sum = 0.0;
+  float weight = 0.0;
+  float amplitude = 1.0;
+  vec3 Q = P;
+  for (int k = 0; k < CELLULAR_FRACTAL_MAX_OCTAVES; k++) {
+    sum += amplitude * cellularFractalOctave(CELLULAR_FRACTAL_3D(Q, jitter), ridged);
+    weight += amplitude;
+    if (k + 1 >= octaves) break;
+    amplitude *= gain;
+    Q *= lacunarity;
+  }
+  return sum / weight;
+}
+
+#endif
+#ifndef CELLULAR_FBM_GLSL
+#define CELLULAR_FBM_GLSL
+
+float cellularFbm(vec2 P, float jitter, int octaves, float lacunarity, float gain) {
+  return cellularFractal(P, jitter, octaves, lacunarity, gain, false);
+}
+
+float cellularFbm(vec3 P, float jitter, int octaves, float lacunarity, float gain) {
+  return cellularFractal(P, jitter, octaves, lacunarity, gain, false);
+}
+
+#endif
+`;
+
+/** GLSL source of `cellularPeriodic2D`, self-contained (helpers included, include-guarded). */
+export const cellularPeriodic2D = /* glsl */ `// webgl-cellular: cellularPeriodic2D, cellular2D that tiles, takes a seed and a metric.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellularPeriodic2D(vec2 P, vec2 period)
+//   vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter)
+//
+// period: integers in [1, 289] per axis; the pattern at P and at P + period is the same,
+// so a period.x by period.y square tiles with no seam. The wrap happens on the integer
+// cell index, before hashing. 289, the plain hash's own repeat, is "untiled".
+// seed: an integer in [0, 288]; each seed is an independent pattern, hashed like a third
+// coordinate (the z of cellular3D), so every seed has the plain hash's distribution.
+// jitter: in [0, 1], 1.0 by default.
+// Metric: define CELLULAR_METRIC before this snippet (see cellular-metric.glsl);
+// Euclidean by default.
+//
+// Returns vec2(F1, F2) under the metric, from a 3x3 cell search. Euclidean F1 lies in
+// [0, about 1.3]; Manhattan distances are up to sqrt(2) times larger, Chebyshev smaller.
+// Cost: cellular2D plus one permutation per cell (the seed) and the wraps of P's indices.
+// Accuracy: Euclidean as cellular2D. Chebyshev F1 is exact: a point two cells away is more
+// than 1 + 1/14 away on one axis, the point of P's own cell at most 13/14 on each.
+// Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+// webgl-cellular: the distance metric of the configurable functions, chosen at compile time.
+//
+// Define CELLULAR_METRIC before the first configurable snippet to pick one metric for the
+// whole shader: CELLULAR_EUCLIDEAN (the default), CELLULAR_MANHATTAN (|dx| + |dy| + |dz|)
+// or CELLULAR_CHEBYSHEV (max of |dx|, |dy|, |dz|). The plain functions ignore it.
+// Euclidean distances are kept squared until the two smallest are known, so it costs two
+// square roots per call, as in the plain functions; the other two need none.
+#ifndef CELLULAR_METRIC_GLSL
+#define CELLULAR_METRIC_GLSL
+
+#define CELLULAR_EUCLIDEAN 0
+#define CELLULAR_MANHATTAN 1
+#define CELLULAR_CHEBYSHEV 2
+#ifndef CELLULAR_METRIC
+#define CELLULAR_METRIC CELLULAR_EUCLIDEAN
+#endif
+
+// What the search compares per lane: the squared Euclidean distance, or the distance itself.
+vec3 cellularMetric(vec3 dx, vec3 dy) {
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN
+  return abs(dx) + abs(dy);
+#elif CELLULAR_METRIC == CELLULAR_CHEBYSHEV
+  return max(abs(dx), abs(dy));
+#else
+  return dx * dx + dy * dy;
+#endif
+}
+
+vec3 cellularMetric(vec3 dx, vec3 dy, vec3 dz) {
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN
+  return abs(dx) + abs(dy) + abs(dz);
+#elif CELLULAR_METRIC == CELLULAR_CHEBYSHEV
+  return max(max(abs(dx), abs(dy)), abs(dz));
+#else
+  return dx * dx + dy * dy + dz * dz;
+#endif
+}
+
+// Turns the two smallest compared values into distances.
+vec2 cellularMetricDistance(vec2 compared) {
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN || CELLULAR_METRIC == CELLULAR_CHEBYSHEV
+  return compared;
+#else
+  return sqrt(compared);
+#endif
+}
+
+#endif
+// webgl-cellular: integer cell indices wrapped into [0, period), for tiling and seeds.
+//
+// x and period are integers held in floats. floor((x + 0.5) / period) sits at least
+// 0.5 / period away from an integer, so the quotient survives a reciprocal or a division
+// that is a few ulps off (GPUs differ here), while |x| < 2^20: every GPU and the CPU
+// reference then get the same index. Plain x - floor(x / period) * period can be off by a
+// whole period when x is a multiple of it.
+#ifndef CELLULAR_WRAP_GLSL
+#define CELLULAR_WRAP_GLSL
+
+float cellularWrap(float x, float period) { return x - floor((x + 0.5) * (1.0 / period)) * period; }
+vec3 cellularWrap(vec3 x, float period) { return x - floor((x + 0.5) * (1.0 / period)) * period; }
+
+#endif
+#ifndef CELLULAR_PERIODIC_2D_GLSL
+#define CELLULAR_PERIODIC_2D_GLSL
+
+// Compared distances from Pf to the feature points of the column of cells at x offset i
+// (lanes: the y offsets -1, 0, 1). hx is the column's x hash, iy the wrapped y indices.
+vec3 cellularPeriodic2DColumn(vec2 Pf, vec3 iy, float hx, float seed, float i, float jitter) {
+  vec3 h = cellularPermute(cellularPermute(hx + iy) + seed);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return cellularMetric(dx, dy);
+}
+
+vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
+  vec2 Pi = floor(P);
+  vec2 Pf = fract(P);
+  float s = cellularWrap(seed, 289.0);
+  vec3 hx = cellularPermute(cellularWrap(Pi.x + vec3(-1.0, 0.0, 1.0), period.x));
+  vec3 iy = cellularWrap(Pi.y + vec3(-1.0, 0.0, 1.0), period.y);
+  vec3 left = cellularPeriodic2DColumn(Pf, iy, hx.x, s, -1.0, jitter);
+  vec3 middle = cellularPeriodic2DColumn(Pf, iy, hx.y, s, 0.0, jitter);
+  vec3 right = cellularPeriodic2DColumn(Pf, iy, hx.z, s, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return cellularMetricDistance(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellularPeriodic2D(vec2 P, vec2 period) { return cellularPeriodic2D(P, period, 0.0, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellularPeriodic3D`, self-contained (helpers included, include-guarded). */
+export const cellularPeriodic3D = /* glsl */ `// webgl-cellular: cellularPeriodic3D, cellular3D that tiles, takes a seed and a metric.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellularPeriodic3D(vec3 P, vec3 period)
+//   vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter)
+//
+// period: integers in [1, 289] per axis; the pattern at P and at P + period is the same,
+// so a box of period.x by period.y by period.z tiles with no seam (a period in z loops an
+// animation). The wrap happens on the integer cell index, before hashing; 289 is "untiled".
+// seed: an integer in [0, 288]; each seed is an independent pattern, hashed like a fourth
+// coordinate, so every seed has the plain hash's distribution.
+// jitter: in [0, 1], 1.0 by default.
+// Metric: define CELLULAR_METRIC before this snippet (see cellular-metric.glsl);
+// Euclidean by default.
+//
+// Returns vec2(F1, F2) under the metric, from a 3x3x3 cell search. Euclidean F1 lies in
+// [0, about 1.5]; Manhattan distances are up to sqrt(3) times larger, Chebyshev smaller.
+// Cost: cellular3D plus one permutation per cube (the seed) and the wraps of P's indices.
+// Accuracy: Euclidean as cellular3D. Chebyshev F1 is exact (as in cellularPeriodic2D).
+// Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+// webgl-cellular: the distance metric of the configurable functions, chosen at compile time.
+//
+// Define CELLULAR_METRIC before the first configurable snippet to pick one metric for the
+// whole shader: CELLULAR_EUCLIDEAN (the default), CELLULAR_MANHATTAN (|dx| + |dy| + |dz|)
+// or CELLULAR_CHEBYSHEV (max of |dx|, |dy|, |dz|). The plain functions ignore it.
+// Euclidean distances are kept squared until the two smallest are known, so it costs two
+// square roots per call, as in the plain functions; the other two need none.
+#ifndef CELLULAR_METRIC_GLSL
+#define CELLULAR_METRIC_GLSL
+
+#define CELLULAR_EUCLIDEAN 0
+#define CELLULAR_MANHATTAN 1
+#define CELLULAR_CHEBYSHEV 2
+#ifndef CELLULAR_METRIC
+#define CELLULAR_METRIC CELLULAR_EUCLIDEAN
+#endif
+
+// What the search compares per lane: the squared Euclidean distance, or the distance itself.
+vec3 cellularMetric(vec3 dx, vec3 dy) {
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN
+  return abs(dx) + abs(dy);
+#elif CELLULAR_METRIC == CELLULAR_CHEBYSHEV
+  return max(abs(dx), abs(dy));
+#else
+  return dx * dx + dy * dy;
+#endif
+}
+
+vec3 cellularMetric(vec3 dx, vec3 dy, vec3 dz) {
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN
+  return abs(dx) + abs(dy) + abs(dz);
+#elif CELLULAR_METRIC == CELLULAR_CHEBYSHEV
+  return max(max(abs(dx), abs(dy)), abs(dz));
+#else
+  return dx * dx + dy * dy + dz * dz;
+#endif
+}
+
+// Turns the two smallest compared values into distances.
+vec2 cellularMetricDistance(vec2 compared) {
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN || CELLULAR_METRIC == CELLULAR_CHEBYSHEV
+  return compared;
+#else
+  return sqrt(compared);
+#endif
+}
+
+#endif
+// webgl-cellular: integer cell indices wrapped into [0, period), for tiling and seeds.
+//
+// x and period are integers held in floats. floor((x + 0.5) / period) sits at least
+// 0.5 / period away from an integer, so the quotient survives a reciprocal or a division
+// that is a few ulps off (GPUs differ here), while |x| < 2^20: every GPU and the CPU
+// reference then get the same index. Plain x - floor(x / period) * period can be off by a
+// whole period when x is a multiple of it.
+#ifndef CELLULAR_WRAP_GLSL
+#define CELLULAR_WRAP_GLSL
+
+float cellularWrap(float x, float period) { return x - floor((x + 0.5) * (1.0 / period)) * period; }
+vec3 cellularWrap(vec3 x, float period) { return x - floor((x + 0.5) * (1.0 / period)) * period; }
+
+#endif
+#ifndef CELLULAR_PERIODIC_3D_GLSL
+#define CELLULAR_PERIODIC_3D_GLSL
+
+// Compared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's
+// hash, iz the wrapped z index of layer k.
+vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float seed, float j, float k, float jitter) {
+  vec3 h = cellularPermute(cellularPermute(hxy + iz) + seed);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - j + jitter * oy;
+  vec3 dz = Pc.z - k + jitter * oz;
+  return cellularMetric(dx, dy, dz);
+}
+
+vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
+  vec3 Pi = floor(P);
+  vec3 Pc = fract(P) - 0.5;
+  float s = cellularWrap(seed, 289.0);
+  vec3 hx = cellularPermute(cellularWrap(Pi.x + vec3(-1.0, 0.0, 1.0), period.x));
+  vec3 iy = cellularWrap(Pi.y + vec3(-1.0, 0.0, 1.0), period.y);
+  vec3 iz = cellularWrap(Pi.z + vec3(-1.0, 0.0, 1.0), period.z);
+  vec3 hxyBelow = cellularPermute(hx + iy.x);
+  vec3 hxyLevel = cellularPermute(hx + iy.y);
+  vec3 hxyAbove = cellularPermute(hx + iy.z);
+  vec3 d0 = cellularPeriodic3DRow(Pc, hxyBelow, iz.x, s, -1.0, -1.0, jitter);
+  vec3 d1 = cellularPeriodic3DRow(Pc, hxyLevel, iz.x, s, 0.0, -1.0, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.x, s, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.y, s, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.y, s, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.y, s, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.z, s, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.z, s, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, s, 1.0, 1.0, jitter));
+  return cellularMetricDistance(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellularPeriodic3D(vec3 P, vec3 period) { return cellularPeriodic3D(P, period, 0.0, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellularRidged`, self-contained (helpers included, include-guarded). */
+export const cellularRidged = /* glsl */ `// webgl-cellular: cellularRidged, a ridged fractal sum of octaves of any cellular function.
+//
+//   float cellularRidged(vec2 P, float jitter, int octaves, float lacunarity, float gain)
+//   float cellularRidged(vec3 P, float jitter, int octaves, float lacunarity, float gain)
+//
+// Octave k folds the basis value v at P * lacunarity^k into (1 - clamp(v, 0, 1))^2 and
+// weights it by gain^k; the sum is divided by the sum of the weights. With the basis F2 - F1
+// the ridges are the cell edges; with F1, peaks at the feature points. The basis is
+// CELLULAR_FRACTAL_2D / CELLULAR_FRACTAL_3D(P, jitter) (see cellular-fractal.glsl).
+// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12); lacunarity: typically 2; gain: typically
+// 0.5. An integer lacunarity keeps a periodic basis periodic with the same period.
+// Returns a value in [0, 1]: 1 only where every octave sits on a ridge.
+// Cost: octaves times the basis.
+// webgl-cellular: the octave loop shared by cellularFbm and cellularRidged.
+//
+// The basis is a macro so that any function and any mapping of its F1/F2 can be summed;
+// define it before the first fractal snippet, once per shader:
+//   #define CELLULAR_FRACTAL_2D(P, jitter) (cellular2D(P, jitter).y - cellular2D(P, jitter).x)
+// Defaults: cellular2D(P, jitter).x for vec2 points and cellular3D(P, jitter).x for vec3.
+// CELLULAR_FRACTAL_MAX_OCTAVES (default 12) bounds the loop, as GLSL ES 1.00 requires.
+// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular2D(vec2 P)                 jitter 1.0
+//   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
+// Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2D_GLSL
+#define CELLULAR_2D_GLSL
+
+// Squared distances from Pf to the feature points of the column of cells at x offset i
+// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1). hx is the column's x hash.
+vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
+  vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 left = cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
+  vec3 middle = cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
+  vec3 right = cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
+
+#endif
+// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular3D(vec3 P)                 jitter 1.0
+//   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
+// Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+#ifndef CELLULAR_3D_GLSL
+#define CELLULAR_3D_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's hash.
+vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter) {
+  vec3 h = cellularPermute(hxy + Piz + k);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - j + jitter * oy;
+  vec3 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular3D(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec3 d0 = cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter);
+  vec3 d1 = cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter));
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_FRACTAL_GLSL
+#define CELLULAR_FRACTAL_GLSL
+
+#ifndef CELLULAR_FRACTAL_2D
+#define CELLULAR_FRACTAL_2D(P, jitter) cellular2D(P, jitter).x
+#endif
+#ifndef CELLULAR_FRACTAL_3D
+#define CELLULAR_FRACTAL_3D(P, jitter) cellular3D(P, jitter).x
+#endif
+#ifndef CELLULAR_FRACTAL_MAX_OCTAVES
+#define CELLULAR_FRACTAL_MAX_OCTAVES 12
+#endif
+
+// A ridged octave folds the basis value v, clamped to [0, 1], into (1 - v)^2: 1 where v
+// is 0 (at the feature points for F1, along the edges for F2 - F1), falling off smoothly.
+float cellularFractalOctave(float value, bool ridged) {
+  float r = 1.0 - clamp(value, 0.0, 1.0);
+  return ridged ? r * r : value;
+}
+
+// The weighted mean of the octaves: octave k is the basis at P * lacunarity^k with weight
+// gain^k. At least one octave is summed.
+float cellularFractal(vec2 P, float jitter, int octaves, float lacunarity, float gain, bool ridged) {
+  float sum = 0.0;
+  float weight = 0.0;
+  float amplitude = 1.0;
+  vec2 Q = P;
+  for (int k = 0; k < CELLULAR_FRACTAL_MAX_OCTAVES; k++) {
+    sum += amplitude * cellularFractalOctave(CELLULAR_FRACTAL_2D(Q, jitter), ridged);
+    weight += amplitude;
+    if (k + 1 >= octaves) break;
+    amplitude *= gain;
+    Q *= lacunarity;
+  }
+  return sum / weight;
+}
+
+float cellularFractal(vec3 P, float jitter, int octaves, float lacunarity, float gain, bool ridged) {
+  float sum = 0.0;
+  float weight = 0.0;
+  float amplitude = 1.0;
+  vec3 Q = P;
+  for (int k = 0; k < CELLULAR_FRACTAL_MAX_OCTAVES; k++) {
+    sum += amplitude * cellularFractalOctave(CELLULAR_FRACTAL_3D(Q, jitter), ridged);
+    weight += amplitude;
+    if (k + 1 >= octaves) break;
+    amplitude *= gain;
+    Q *= lacunarity;
+  }
+  return sum / weight;
+}
+
+#endif
+#ifndef CELLULAR_RIDGED_GLSL
+#define CELLULAR_RIDGED_GLSL
+
+float cellularRidged(vec2 P, float jitter, int octaves, float lacunarity, float gain) {
+  return cellularFractal(P, jitter, octaves, lacunarity, gain, true);
+}
+
+float cellularRidged(vec3 P, float jitter, int octaves, float lacunarity, float gain) {
+  return cellularFractal(P, jitter, octaves, lacunarity, gain, true);
+}
+
+#endif
+`;
+
+/** GLSL source of `cellularSlice2D`, self-contained (helpers included, include-guarded). */
+export const cellularSlice2D = /* glsl */ `// webgl-cellular: cellularSlice2D, 2D cellular noise that looks like a slice of 3D noise.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): "with the addition of a z
+// displacement for each feature point", a 2D search can mimic a planar slice of the 3D
+// field without the cost of a 3D search. MIT. Written anew here.
+//
+//   vec2 cellularSlice2D(vec2 P)                 jitter 1.0
+//   vec2 cellularSlice2D(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Each feature point of cellular2D's 3x3 search also sits jitter * oz off the plane of P,
+// oz in {±1/12, ±3/12, ±5/12} taken from the cell's hash as cellular3D takes its z offset
+// (so never in the plane). Returns vec2(F1, F2), 3D distances from P to the nearest and
+// second-nearest of those points: no cell reaches F1 = 0 at its centre, and cells differ
+// in how dark their centres are, as in a slice through cellular3D.
+// F1 lies in [0, about 1.4], F2 in [F1, about 1.7].
+// Cost: 9 feature points, cellular2D plus one multiply-add per point; against cellular3D's
+// 27 (README: measured speed).
+// Accuracy: F1 and F2 can miss a point two cells away, rarely (README: how often).
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_SLICE_2D_GLSL
+#define CELLULAR_SLICE_2D_GLSL
+
+// Squared 3D distances from (Pf, 0) to the feature points of the column of cells at x
+// offset i (lanes: the y offsets -1, 0, 1). hx is the column's x hash.
+vec3 cellularSlice2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
+  vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  vec3 dz = jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellularSlice2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 left = cellularSlice2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
+  vec3 middle = cellularSlice2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
+  vec3 right = cellularSlice2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellularSlice2D(vec2 P) { return cellularSlice2D(P, 1.0); }
+
+#endif
+`;
+
 /** Program templates used by the WebGL2 helpers (internal). */
 export const programTemplates = {
   "fullscreen.vert": /* glsl */ `// One triangle that covers the viewport, made from gl_VertexID alone: no buffers.
@@ -428,6 +1387,14 @@ float cellularOutputF1(vec2 F) { return F.x; }
 float cellularOutputF2(vec2 F) { return F.y; }
 float cellularOutputF2MinusF1(vec2 F) { return F.y - F.x; }
 float cellularOutputF1TimesF2(vec2 F) { return F.x * F.y; }
+`,
+  "parameters.glsl": /* glsl */ `// Uniforms of the configurable functions and of the fractal sums. A program that does not
+// use one leaves it out: an unused uniform costs nothing.
+uniform vec3 u_period;
+uniform float u_seed;
+uniform int u_octaves;
+uniform float u_lacunarity;
+uniform float u_gain;
 `,
   "render.frag": /* glsl */ `// The fragment shader around one cellular function. The JS helper defines, before this:
 //   CELLULAR_VALUE(P, jitter)  the value to show at P, e.g. cellularOutputF1(cellular2D(P, jitter))

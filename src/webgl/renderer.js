@@ -5,6 +5,7 @@ import { variants, outputs } from '../variants.js';
 import { createProgramFromSources } from './program.js';
 import { renderProgramSources } from './sources.js';
 import { checkFloatTarget } from './float-target.js';
+import { checkFeatures, checkParameters, parameterLocations, parameterNames, setParameters } from './parameters.js';
 
 /**
  * @typedef {object} RenderParams
@@ -13,6 +14,11 @@ import { checkFloatTarget } from './float-target.js';
  * @property {number} [jitter] in [0, 1]; the function's default when left out
  * @property {number} [z=0] the z coordinate (or time) of the 3D functions
  * @property {import('./float-target.js').FloatTarget | null} [target=null] null: the canvas
+ * @property {number[]} [period] configurable only: integers in [1, 289] per axis (289: untiled)
+ * @property {number} [seed=0] configurable only: an integer in [0, 288]
+ * @property {number} [octaves=4] fractal only: an integer in [1, 12]
+ * @property {number} [lacunarity=2] fractal only: frequency factor between octaves
+ * @property {number} [gain=0.5] fractal only: weight factor between octaves
  */
 
 /**
@@ -29,17 +35,24 @@ const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'target'];
 /**
  * Builds the program for one cellular function and output mapping.
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../variants.js').CellularVariant, output?: import('../variants.js').CellularOutput }} [options]
+ * `configurable: true` draws the variant's configurable counterpart (cellularPeriodic2D or
+ * cellularPeriodic3D: period and seed per draw, `metric` at compile time); `fractal` draws
+ * a sum of octaves of the output ('fbm' or 'ridged').
+ * @param {WebGL2RenderingContext} gl
+ * @param {{ variant?: import('../variants.js').CellularVariant, output?: import('../variants.js').CellularOutput } & import('./sources.js').ProgramFeatures} [options]
  * @returns {CellularRenderer}
  */
 export function createCellularRenderer(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant', 'output'], 'createCellularRenderer');
-  const { variant = 'cellular2D', output = 'F1' } = options;
+  checkKeys(options, ['variant', 'output', 'configurable', 'metric', 'fractal'], 'createCellularRenderer');
+  const { variant = 'cellular2D', output = 'F1', ...requested } = options;
   checkChoice(variant, variants, 'variant');
   checkChoice(output, outputs, 'output');
+  const features = checkFeatures(variant, requested, true);
+  const renderKeys = [...RENDER_KEYS, ...parameterNames(features)];
 
-  const program = createProgramFromSources(gl, renderProgramSources(variant, output));
+  const program = createProgramFromSources(gl, renderProgramSources(variant, output, features));
+  const parameters = parameterLocations(gl, program);
   const vertexArray = gl.createVertexArray();
   const uniform = (name) => gl.getUniformLocation(program, name);
   const locations = { scale: uniform('u_scale'), offset: uniform('u_offset'), jitter: uniform('u_jitter'), z: uniform('u_z') };
@@ -51,8 +64,9 @@ export function createCellularRenderer(gl, options = {}) {
     program,
     render(params = {}) {
       if (disposed) throw new CellularError(`render() on the disposed renderer "${variant} ${output}"`);
-      checkKeys(params, RENDER_KEYS, 'render');
-      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, target = null } = params;
+      checkKeys(params, renderKeys, 'render');
+      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, target = null, ...rest } = params;
+      const values = checkParameters(rest, variants[variant].is3D);
       checkNumber(scale, 'scale', Number.MIN_VALUE);
       if (!Array.isArray(offset) || offset.length !== 2) throw new CellularError(`offset must be [x, y], got ${JSON.stringify(offset)}`);
       checkNumber(offset[0], 'offset[0]');
@@ -69,6 +83,7 @@ export function createCellularRenderer(gl, options = {}) {
       gl.uniform2f(locations.offset, offset[0], offset[1]);
       gl.uniform1f(locations.jitter, jitter);
       gl.uniform1f(locations.z, z);
+      setParameters(gl, parameters, values);
       gl.bindVertexArray(vertexArray);
       gl.drawArrays(gl.TRIANGLES, 0, 3);
       gl.bindVertexArray(null);

@@ -5,13 +5,14 @@ import { variants } from '../variants.js';
 import { createProgramFromSources } from './program.js';
 import { sampleProgramSources } from './sources.js';
 import { createFloatTarget } from './float-target.js';
+import { checkFeatures, checkParameters, parameterLocations, parameterNames, setParameters } from './parameters.js';
 
 const ROW = 1024;
 
 /**
  * @typedef {object} CellularSampler
  * @property {import('../variants.js').CellularVariant} variant
- * @property {(points: Float32Array, options?: { jitter?: number }) => Float32Array} sample
+ * @property {(points: Float32Array, options?: { jitter?: number, period?: number[], seed?: number }) => Float32Array} sample
  *   points as x, y (2D) or x, y, z (3D) triples; returns F1, F2 per point
  * @property {() => void} dispose
  */
@@ -19,17 +20,22 @@ const ROW = 1024;
 /**
  * Builds a program that evaluates one cellular function at arbitrary points.
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../variants.js').CellularVariant }} [options]
+ * `configurable: true` evaluates the variant's configurable counterpart (period and seed per
+ * call, `metric` at compile time), as createCellularRenderer does.
+ * @param {{ variant?: import('../variants.js').CellularVariant, configurable?: boolean, metric?: import('../variants.js').CellularMetric }} [options]
  * @returns {CellularSampler}
  */
 export function createCellularSampler(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant'], 'createCellularSampler');
-  const { variant = 'cellular2D' } = options;
+  checkKeys(options, ['variant', 'configurable', 'metric'], 'createCellularSampler');
+  const { variant = 'cellular2D', ...requested } = options;
   checkChoice(variant, variants, 'variant');
   const components = variants[variant].is3D ? 3 : 2;
+  const features = checkFeatures(variant, requested, false);
+  const sampleKeys = ['jitter', ...parameterNames(features)];
 
-  const program = createProgramFromSources(gl, sampleProgramSources(variant));
+  const program = createProgramFromSources(gl, sampleProgramSources(variant, features));
+  const parameters = parameterLocations(gl, program);
   const vertexArray = gl.createVertexArray();
   const locations = { points: gl.getUniformLocation(program, 'u_points'), jitter: gl.getUniformLocation(program, 'u_jitter') };
   let disposed = false;
@@ -38,8 +44,9 @@ export function createCellularSampler(gl, options = {}) {
     variant,
     sample(points, sampleOptions = {}) {
       if (disposed) throw new CellularError(`sample() on the disposed sampler "${variant}"`);
-      checkKeys(sampleOptions, ['jitter'], 'sample');
-      const { jitter = variants[variant].defaultJitter } = sampleOptions;
+      checkKeys(sampleOptions, sampleKeys, 'sample');
+      const { jitter = variants[variant].defaultJitter, ...rest } = sampleOptions;
+      const values = checkParameters(rest, variants[variant].is3D);
       checkNumber(jitter, 'jitter', 0, 1);
       if (!(points instanceof Float32Array) || points.length === 0 || points.length % components !== 0) {
         throw new CellularError(`points must be a non-empty Float32Array of ${components === 2 ? 'x, y pairs' : 'x, y, z triples'}`);
@@ -67,6 +74,7 @@ export function createCellularSampler(gl, options = {}) {
         gl.bindTexture(gl.TEXTURE_2D, input);
         gl.uniform1i(locations.points, 0);
         gl.uniform1f(locations.jitter, jitter);
+        setParameters(gl, parameters, values);
         gl.bindVertexArray(vertexArray);
         gl.drawArrays(gl.TRIANGLES, 0, 3);
         gl.bindVertexArray(null);
