@@ -7,15 +7,15 @@
 // period: integers in [1, 289] per axis; the pattern at P and at P + period is the same,
 // so a box of period.x by period.y by period.z tiles with no seam (a period in z loops an
 // animation). The wrap happens on the integer cell index, before hashing; 289 is "untiled".
-// seed: an integer in [0, 288]; each seed is an independent pattern, hashed like a fourth
-// coordinate, so every seed has the plain hash's distribution.
+// seed: an integer in [0, 16], taken mod 17; 17 mutually uncorrelated patterns, each a
+// new permutation of the plain hash per column of cubes (see cellularPeriodic2D).
 // jitter: in [0, 1], 1.0 by default.
 // Metric: define CELLULAR_METRIC before this snippet (see cellular-metric.glsl);
 // Euclidean by default.
 //
 // Returns vec2(F1, F2) under the metric, from a 3x3x3 cell search. Euclidean F1 lies in
 // [0, about 1.5]; Manhattan distances are up to sqrt(3) times larger, Chebyshev smaller.
-// Cost: cellular3D plus one permutation per cube (the seed) and the wraps of P's indices.
+// Cost: cellular3D plus three permutations (the seed) and the wraps of P's indices.
 // Accuracy: Euclidean as cellular3D. Chebyshev F1 is exact (as in cellularPeriodic2D).
 // Manhattan F1 and every F2 can miss a point two cells away (README: how often).
 #include "cellular-hash.glsl"
@@ -28,8 +28,8 @@
 // Compared distances from Pc (P relative to its cube's centre) to the feature points of the
 // row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's
 // hash, iz the wrapped z index of layer k.
-vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float seed, float j, float k, float jitter) {
-  vec3 h = cellularPermute(cellularPermute(hxy + iz) + seed);
+vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float j, float k, float jitter) {
+  vec3 h = cellularPermute(hxy + iz);
   vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
@@ -42,24 +42,24 @@ vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float seed, float j, flo
 vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
   vec3 Pi = floor(P);
   vec3 Pc = fract(P) - 0.5;
-  float s = cellularWrap(seed, 289.0);
-  vec3 hx = cellularPermute(cellularWrap(Pi.x + vec3(-1.0, 0.0, 1.0), period.x));
+  vec3 ix = cellularWrap(Pi.x + vec3(-1.0, 0.0, 1.0), period.x);
+  vec3 hx = cellularPermute(cellularPermute(ix) + cellularWrap(seed, 17.0));
   vec3 iy = cellularWrap(Pi.y + vec3(-1.0, 0.0, 1.0), period.y);
   vec3 iz = cellularWrap(Pi.z + vec3(-1.0, 0.0, 1.0), period.z);
   vec3 hxyBelow = cellularPermute(hx + iy.x);
   vec3 hxyLevel = cellularPermute(hx + iy.y);
   vec3 hxyAbove = cellularPermute(hx + iy.z);
-  vec3 d0 = cellularPeriodic3DRow(Pc, hxyBelow, iz.x, s, -1.0, -1.0, jitter);
-  vec3 d1 = cellularPeriodic3DRow(Pc, hxyLevel, iz.x, s, 0.0, -1.0, jitter);
+  vec3 d0 = cellularPeriodic3DRow(Pc, hxyBelow, iz.x, -1.0, -1.0, jitter);
+  vec3 d1 = cellularPeriodic3DRow(Pc, hxyLevel, iz.x, 0.0, -1.0, jitter);
   vec3 lo = min(d0, d1);
   vec3 hi = max(d0, d1);
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.x, s, 1.0, -1.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.y, s, -1.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.y, s, 0.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.y, s, 1.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.z, s, -1.0, 1.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.z, s, 0.0, 1.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, s, 1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.x, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.y, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.y, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.y, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.z, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.z, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, 1.0, 1.0, jitter));
   return cellularMetricDistance(cellularLowestTwo(lo, hi));
 }
 

@@ -91,7 +91,7 @@ export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
 /**
  * @typedef {object} PeriodicOptions
  * @property {number[]} [period] integers in [1, 289], one per axis; 289 (untiled) by default
- * @property {number} [seed=0] an integer in [0, 288]: which independent pattern
+ * @property {number} [seed=0] an integer in [0, 16]: which of 17 uncorrelated patterns
  * @property {'euclidean' | 'manhattan' | 'chebyshev'} [metric='euclidean']
  */
 
@@ -99,8 +99,8 @@ function checkPeriodic({ period, seed }, axes) {
   if (period !== undefined && !(Array.isArray(period) && period.length === axes && period.every((p) => Number.isInteger(p) && p >= 1 && p <= 289))) {
     throw new Error(`webgl-cellular: period must be ${axes} integers in [1, 289], got ${JSON.stringify(period)}`);
   }
-  if (seed !== undefined && !(Number.isInteger(seed) && seed >= 0 && seed <= 288)) {
-    throw new Error(`webgl-cellular: seed must be an integer in [0, 288], got ${JSON.stringify(seed)}`);
+  if (seed !== undefined && !(Number.isInteger(seed) && seed >= 0 && seed <= 16)) {
+    throw new Error(`webgl-cellular: seed must be an integer in [0, 16], got ${JSON.stringify(seed)}`);
   }
 }
 

@@ -1,5 +1,5 @@
 // cellularPeriodic2D and cellularPeriodic3D on the CPU: cellular2D and cellular3D with the
-// cell index wrapped by a period before hashing, a seed hashed in last, and a metric.
+// cell index wrapped by a period before hashing, a seed hashed in after x, and a metric.
 // As in search.js, the fast and the brute-force search differ only in the cells visited.
 import { f32, fract, permute } from './float32.js';
 import { centredOffset2D, offset3D } from './feature-points.js';
@@ -12,8 +12,8 @@ export function wrap(x, period) {
 
 const offset = new Float64Array(3);
 
-/** The cell hash of the wrapped 2D cell index (ix, iy) under `seed`, both already wrapped. */
-export const periodicHash2D = (ix, iy, seed) => permute(f32(permute(f32(permute(ix) + iy)) + seed));
+/** The seeded hash of the wrapped x index: the plain x hash permuted once more. */
+export const seededHashX = (ix, seed) => permute(f32(permute(ix) + wrap(seed, 17)));
 
 /** F1, F2 of the 2D feature points of cells i, j in [from, to] around P's cell. */
 export function periodicSearch2D(x, y, jitter, { period = [289, 289], seed = 0, metric = 'euclidean' }, from, to) {
@@ -25,14 +25,13 @@ export function periodicSearch2D(x, y, jitter, { period = [289, 289], seed = 0, 
   const piy = Math.floor(y);
   const pfx = fract(x);
   const pfy = fract(y);
-  const s = wrap(seed, 289);
   let f1 = Infinity;
   let f2 = Infinity;
   for (let i = from; i <= to; i++) {
-    const ix = wrap(f32(pix + i), period[0]);
+    const hx = seededHashX(wrap(f32(pix + i), period[0]), seed);
     const cx = f32(pfx - (i + 0.5));
     for (let j = from; j <= to; j++) {
-      centredOffset2D(periodicHash2D(ix, wrap(f32(piy + j), period[1]), s), offset);
+      centredOffset2D(permute(f32(hx + wrap(f32(piy + j), period[1]))), offset);
       const dx = f32(cx + f32(jitter * offset[0]));
       const dy = f32(f32(pfy - (j + 0.5)) + f32(jitter * offset[1]));
       const d = compare2(dx, dy);
@@ -58,17 +57,16 @@ export function periodicSearch3D(x, y, z, jitter, { period = [289, 289, 289], se
   const px = f32(fract(x) - 0.5);
   const py = f32(fract(y) - 0.5);
   const pz = f32(fract(z) - 0.5);
-  const s = wrap(seed, 289);
   let f1 = Infinity;
   let f2 = Infinity;
   for (let i = from; i <= to; i++) {
-    const hx = permute(wrap(f32(pix + i), period[0]));
+    const hx = seededHashX(wrap(f32(pix + i), period[0]), seed);
     const cx = f32(px - i);
     for (let j = from; j <= to; j++) {
       const hxy = permute(f32(hx + wrap(f32(piy + j), period[1])));
       const cy = f32(py - j);
       for (let k = from; k <= to; k++) {
-        offset3D(permute(f32(permute(f32(hxy + wrap(f32(piz + k), period[2]))) + s)), offset);
+        offset3D(permute(f32(hxy + wrap(f32(piz + k), period[2]))), offset);
         const dx = f32(cx + f32(jitter * offset[0]));
         const dy = f32(cy + f32(jitter * offset[1]));
         const dz = f32(f32(pz - k) + f32(jitter * offset[2]));

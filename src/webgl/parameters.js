@@ -6,6 +6,8 @@ import { variants, metrics, fractals } from '../variants.js';
 import { FRACTAL_DEFAULTS, MAX_OCTAVES } from '../cpu/fractal.js';
 
 const UNTILED = 289;
+// The hash is linear modulo 17, so it holds 17 mutually uncorrelated seeds (cellularPeriodic2D.glsl).
+const SEEDS = 17;
 
 /** Checks the features of a program for `variant`; returns them with defaults filled in. */
 export function checkFeatures(variant, { configurable = false, metric = 'euclidean', fractal = null }, fractalAllowed) {
@@ -42,7 +44,7 @@ export function checkParameters(params, is3D) {
     throw new CellularError(`period must be ${axes} integers in [1, ${UNTILED}], got ${JSON.stringify(period)}`);
   }
   period.forEach((p, axis) => checkInteger(p, `period[${axis}]`, 1, UNTILED));
-  checkInteger(seed, 'seed', 0, UNTILED - 1);
+  checkInteger(seed, 'seed', 0, SEEDS - 1);
   const { octaves, lacunarity, gain } = { ...FRACTAL_DEFAULTS, ...fractal };
   checkInteger(octaves, 'octaves', 1, MAX_OCTAVES);
   checkNumber(lacunarity, 'lacunarity', Number.MIN_VALUE);

@@ -15,7 +15,7 @@ import { checkFeatures, checkParameters, parameterLocations, parameterNames, set
  * @property {number} [z=0] the z coordinate (or time) of the 3D functions
  * @property {import('./float-target.js').FloatTarget | null} [target=null] null: the canvas
  * @property {number[]} [period] configurable only: integers in [1, 289] per axis (289: untiled)
- * @property {number} [seed=0] configurable only: an integer in [0, 288]
+ * @property {number} [seed=0] configurable only: an integer in [0, 16]
  * @property {number} [octaves=4] fractal only: an integer in [1, 12]
  * @property {number} [lacunarity=2] fractal only: frequency factor between octaves
  * @property {number} [gain=0.5] fractal only: weight factor between octaves

@@ -1,0 +1,86 @@
+// Seeds: every seed keeps the hash's distribution, and any two of the 17 seeds give
+// uncorrelated patterns.
+import { expect, test } from 'vitest';
+import * as cpu from '../src/cpu/index.js';
+import { permute } from '../src/cpu/float32.js';
+import { seededHashX } from '../src/cpu/periodic.js';
+
+const SEEDS = [...Array(17).keys()];
+
+test.each(SEEDS)('seed %d: over the 289 × 289 cells every hash value occurs exactly 289 times', (seed) => {
+  // permute is a bijection of 0..288, so each stage, the seed's included, maps a uniform
+  // hash to a uniform hash: the feature points of any seed are distributed as the plain ones.
+  const counts = new Array(289).fill(0);
+  for (let ix = 0; ix < 289; ix++) for (let iy = 0; iy < 289; iy++) counts[permute(seededHashX(ix, seed) + iy)]++;
+  expect(counts.every((count) => count === 289)).toBe(true);
+});
+
+function pearson(a, b) {
+  const n = a.length;
+  const mean = (v) => v.reduce((s, x) => s + x, 0) / n;
+  const [ma, mb] = [mean(a), mean(b)];
+  let ab = 0;
+  let aa = 0;
+  let bb = 0;
+  for (let i = 0; i < n; i++) {
+    ab += (a[i] - ma) * (b[i] - mb);
+    aa += (a[i] - ma) ** 2;
+    bb += (b[i] - mb) ** 2;
+  }
+  return ab / Math.sqrt(aa * bb);
+}
+
+// F1 at a point depends only on the 3 × 3 (× 3) cells around it, so points 5 cells apart see
+// disjoint cells: if two seeds are independent, their F1 at N such points are N independent
+// pairs, and Pearson's r is about normal with standard deviation 1/√N. |r| < 4/√N then fails
+// by chance with probability 6e-5 per pair. All points of one set share their offset inside
+// the cell, so the grid itself (a corner is farther from its point than a centre) does not
+// correlate the seeds; three offsets are tested. Over all 136 pairs the root mean square
+// of r must also stay near 1/√N (independent pairs: within about 6% of it; the bound is
+// 1.5/√N), which catches a weak correlation shared by many pairs that no single pair shows.
+const SPACING = 5;
+const OFFSETS = [[0.5, 0.5, 0.5], [0.1, 0.8, 0.35], [0.9, 0.3, 0.75]];
+
+function field(dimension, seed, offset, jitter = 1) {
+  const values = [];
+  if (dimension === 2) {
+    for (let a = 0; a < 58; a++) {
+      for (let b = 0; b < 58; b++) values.push(cpu.cellularPeriodic2D(a * SPACING + offset[0], b * SPACING + offset[1], jitter, { seed })[0]);
+    }
+  } else {
+    for (let a = 0; a < 16; a++) {
+      for (let b = 0; b < 16; b++) {
+        for (let c = 0; c < 16; c++) {
+          values.push(cpu.cellularPeriodic3D(a * SPACING + offset[0], b * SPACING + offset[1], c * SPACING + offset[2], jitter, { seed })[0]);
+        }
+      }
+    }
+  }
+  return values;
+}
+
+test.each([2, 3])('%dD: F1 of any two seeds is uncorrelated, |r| < 4/√N', { timeout: 30000 }, (dimension) => {
+  for (const offset of OFFSETS) {
+    const fields = Object.fromEntries(SEEDS.map((seed) => [seed, field(dimension, seed, offset)]));
+    const N = fields[0].length;
+    const bound = 4 / Math.sqrt(N);
+    const rs = [];
+    for (const [i, s] of SEEDS.entries()) {
+      for (const t of SEEDS.slice(i + 1)) {
+        const r = pearson(fields[s], fields[t]);
+        rs.push(r);
+        expect(Math.abs(r), `seeds ${s} and ${t}, offset ${offset}`).toBeLessThan(bound);
+      }
+    }
+    const worst = Math.max(...rs.map(Math.abs));
+    const rms = Math.sqrt(rs.reduce((sum, r) => sum + r * r, 0) / rs.length);
+    console.log(`${dimension}D offset ${offset.slice(0, dimension)}: ${rs.length} seed pairs, N = ${N}, max |r| ${worst.toFixed(4)} < ${bound.toFixed(4)}, rms r ${rms.toFixed(4)} (1/√N = ${(1 / Math.sqrt(N)).toFixed(4)})`);
+    expect(rms).toBeLessThan(1.5 / Math.sqrt(N));
+  }
+});
+
+test.each([2, 3])('%dD: the statistic sees a real dependence (one seed, jitter 1 against 0.8)', (dimension) => {
+  const r = pearson(field(dimension, 3, OFFSETS[1]), field(dimension, 3, OFFSETS[1], 0.8));
+  console.log(`${dimension}D seed 3, jitter 1 vs 0.8: r ${r.toFixed(3)}`);
+  expect(r).toBeGreaterThan(4 / Math.sqrt(dimension === 2 ? 58 * 58 : 16 ** 3));
+});
