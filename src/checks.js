@@ -35,6 +35,12 @@ export function checkNumber(value, what, min = -Infinity, max = Infinity) {
   }
 }
 
+/** Throws unless `value` is a finite number above zero. */
+export function checkPositive(value, what) {
+  checkNumber(value, what);
+  if (value <= 0) throw new CellularError(`${what} must be greater than 0, got ${value}`);
+}
+
 /** Throws unless `value` is a positive integer no larger than `max`. */
 export function checkSize(value, what, max) {
   if (!Number.isInteger(value) || value < 1 || value > max) throw new CellularError(`${what} must be an integer in [1, ${max}], got ${describe(value)}`);

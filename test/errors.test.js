@@ -66,7 +66,8 @@ describe('render', () => {
 
   test.each([
     [{ scale: NaN }, /scale must be a finite number, got NaN/],
-    [{ scale: 0 }, /scale must be at least 5e-324, got 0/],
+    [{ scale: 0 }, /scale must be greater than 0, got 0/],
+    [{ scale: -2 }, /scale must be greater than 0, got -2/],
     [{ scale: Infinity }, /scale must be a finite number, got Infinity/],
     [{ offset: [1] }, /offset must be \[x, y\], got \[1\]/],
     [{ offset: [0, '1'] }, /offset\[1\] must be a finite number, got "1"/],

@@ -1,6 +1,6 @@
 // A ready program that draws one cellular function through one output mapping, to the
 // canvas or to a float target, with scale, offset, jitter and z as uniforms.
-import { CellularError, checkChoice, checkKeys, checkNumber, checkWebGL2 } from '../checks.js';
+import { CellularError, checkChoice, checkKeys, checkNumber, checkPositive, checkWebGL2 } from '../checks.js';
 import { variants, outputs } from '../variants.js';
 import { createProgramFromSources } from './program.js';
 import { renderProgramSources } from './sources.js';
@@ -53,7 +53,7 @@ export function createCellularRenderer(gl, options = {}) {
       if (disposed) throw new CellularError(`render() on the disposed renderer "${variant} ${output}"`);
       checkKeys(params, RENDER_KEYS, 'render');
       const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, target = null } = params;
-      checkNumber(scale, 'scale', Number.MIN_VALUE);
+      checkPositive(scale, 'scale');
       if (!Array.isArray(offset) || offset.length !== 2) throw new CellularError(`offset must be [x, y], got ${JSON.stringify(offset)}`);
       checkNumber(offset[0], 'offset[0]');
       checkNumber(offset[1], 'offset[1]');
