@@ -57,7 +57,7 @@ describe('render() parameters', () => {
     [{}, { octaves: 3 }, /unknown option "octaves" for render/],
     [{ fractal: 'fbm' }, { octaves: 0 }, /octaves must be an integer in \[1, 12\], got 0/],
     [{ fractal: 'fbm' }, { octaves: 13 }, /octaves must be an integer in \[1, 12\], got 13/],
-    [{ fractal: 'fbm' }, { lacunarity: 0 }, /lacunarity must be at least/],
+    [{ fractal: 'fbm' }, { lacunarity: 0 }, /lacunarity must be greater than 0, got 0/],
     [{ fractal: 'ridged' }, { gain: Number.NaN }, /gain must be a finite number, got NaN/],
   ])('%o rejects %o', (options, params, message) => {
     const renderer = createCellularRenderer(gl(), options);

@@ -1,7 +1,7 @@
 // The compile-time features (configurable counterpart, metric, fractal sum) and the
 // per-draw parameters they bring (period, seed, octaves, lacunarity, gain): checked before
 // any GL call, each refused where the program has no use for it.
-import { CellularError, checkChoice, checkNumber } from '../checks.js';
+import { CellularError, checkChoice, checkPositive } from '../checks.js';
 import { variants, metrics, fractals } from '../variants.js';
 import { FRACTAL_DEFAULTS, MAX_OCTAVES } from '../cpu/fractal.js';
 
@@ -47,8 +47,8 @@ export function checkParameters(params, is3D) {
   checkInteger(seed, 'seed', 0, SEEDS - 1);
   const { octaves, lacunarity, gain } = { ...FRACTAL_DEFAULTS, ...fractal };
   checkInteger(octaves, 'octaves', 1, MAX_OCTAVES);
-  checkNumber(lacunarity, 'lacunarity', Number.MIN_VALUE);
-  checkNumber(gain, 'gain', Number.MIN_VALUE);
+  checkPositive(lacunarity, 'lacunarity');
+  checkPositive(gain, 'gain');
   return { period: [...period, UNTILED].slice(0, 3), seed, octaves, lacunarity, gain };
 }
 
