@@ -7,11 +7,12 @@
 //   vec2 cellularSlice2D(vec2 P, float jitter)   jitter in [0, 1]
 //
 // Each feature point of cellular2D's 3x3 search also sits jitter * oz off the plane of P,
-// oz in {±1/12, ±3/12, ±5/12} taken from the cell's hash as cellular3D takes its z offset
+// oz in {+-1/12, +-3/12, +-5/12} taken from the cell's hash as cellular3D takes its z offset
 // (so never in the plane). Returns vec2(F1, F2), 3D distances from P to the nearest and
 // second-nearest of those points: no cell reaches F1 = 0 at its centre, and cells differ
 // in how dark their centres are, as in a slice through cellular3D.
-// F1 lies in [0, about 1.4], F2 in [F1, about 1.7].
+// F1 lies in [jitter / 12, about 1.2], F2 in [F1, about 1.5] (the largest over 400,000
+// random points: 1.16 and 1.43).
 // Cost: 9 feature points, cellular2D plus one multiply-add per point; against cellular3D's
 // 27 (README: measured speed).
 // Accuracy: F1 and F2 can miss a point two cells away, rarely (README: how often).
