@@ -9,21 +9,7 @@ import {
 } from '../src/index.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import { webgl1, webgl2 } from './gl.js';
-
-/** A WebGL2-shaped object that records every call, to prove none is made. */
-function recordingContext({ lost = false } = {}) {
-  const calls = [];
-  const gl = new Proxy(
-    { RGBA32F: 0x8814, createVertexArray() {}, getParameter() {}, isContextLost: () => lost },
-    {
-      get(target, key) {
-        if (key === 'isContextLost' || typeof target[key] !== 'function') return target[key];
-        return (...args) => calls.push(key);
-      },
-    },
-  );
-  return { gl, calls };
-}
+import { recordingContext } from './recording-context.js';
 
 describe('createCellularRenderer', () => {
   test.each([

@@ -4,21 +4,7 @@ import { describe, expect, test } from 'vitest';
 import { CellularError, createCellularRenderer, createCellularSampler } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 import { webgl2 } from './gl.js';
-
-/** A WebGL2-shaped object that records every call, to prove none is made. */
-function recordingContext() {
-  const calls = [];
-  const gl = new Proxy(
-    { RGBA32F: 0x8814, createVertexArray() {}, getParameter() {}, isContextLost: () => false },
-    {
-      get(target, key) {
-        if (key === 'isContextLost' || typeof target[key] !== 'function') return target[key];
-        return () => calls.push(key);
-      },
-    },
-  );
-  return { gl, calls };
-}
+import { recordingContext } from './recording-context.js';
 
 describe.each([
   ['createCellularRenderer', createCellularRenderer],

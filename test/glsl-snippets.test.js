@@ -19,6 +19,10 @@ test('src/generated/glsl.js is up to date with glsl/ (run npm run build:glsl)', 
 describe.each(names)('%s', (name) => {
   const source = snippets[name];
 
+  test('holds only ASCII characters (WebGL 1 refuses others, even in comments)', () => {
+    expect(source).toMatch(/^[\x00-\x7f]*$/);
+  });
+
   test('holds no #version, precision or #include line', () => {
     expect(source).not.toMatch(/^\s*(#version|precision\s|#include)/m);
   });
