@@ -10,7 +10,7 @@ const UNTILED = 289;
 const SEEDS = 17;
 
 /** Checks the features of a program for `variant`; returns them with defaults filled in. */
-export function checkFeatures(variant, { configurable = false, metric = 'euclidean', fractal = null }, fractalAllowed) {
+export function checkFeatures(variant, { configurable = false, metric = 'euclidean', fractal = null }) {
   if (typeof configurable !== 'boolean') throw new CellularError(`configurable must be true or false, got ${configurable}`);
   if (configurable && !variants[variant].configurable) {
     const which = Object.keys(variants).filter((name) => variants[name].configurable);
@@ -18,10 +18,7 @@ export function checkFeatures(variant, { configurable = false, metric = 'euclide
   }
   checkChoice(metric, metrics, 'metric');
   if (metric !== 'euclidean' && !configurable) throw new CellularError(`metric "${metric}" needs configurable: true`);
-  if (fractal !== null) {
-    if (!fractalAllowed) throw new CellularError('fractal is an option of createCellularRenderer only');
-    checkChoice(fractal, fractals, 'fractal');
-  }
+  if (fractal !== null) checkChoice(fractal, fractals, 'fractal');
   return { configurable, metric, fractal };
 }
 

@@ -48,7 +48,7 @@ export function createCellularRenderer(gl, options = {}) {
   const { variant = 'cellular2D', output = 'F1', ...requested } = options;
   checkChoice(variant, variants, 'variant');
   checkChoice(output, outputs, 'output');
-  const features = checkFeatures(variant, requested, true);
+  const features = checkFeatures(variant, requested);
   const renderKeys = [...RENDER_KEYS, ...parameterNames(features)];
 
   const program = createProgramFromSources(gl, renderProgramSources(variant, output, features));

@@ -31,7 +31,7 @@ export function createCellularSampler(gl, options = {}) {
   const { variant = 'cellular2D', ...requested } = options;
   checkChoice(variant, variants, 'variant');
   const components = variants[variant].is3D ? 3 : 2;
-  const features = checkFeatures(variant, requested, false);
+  const features = checkFeatures(variant, requested);
   const sampleKeys = ['jitter', ...parameterNames(features)];
 
   const program = createProgramFromSources(gl, sampleProgramSources(variant, features));
