@@ -84,3 +84,20 @@ test.each([2, 3])('%dD: the statistic sees a real dependence (one seed, jitter 1
   console.log(`${dimension}D seed 3, jitter 1 vs 0.8: r ${r.toFixed(3)}`);
   expect(r).toBeGreaterThan(4 / Math.sqrt(dimension === 2 ? 58 * 58 : 16 ** 3));
 });
+
+test('why 17 seeds: the hash itself relates rows 17·k apart, as a seed 17 apart would', () => {
+  // permute(x + 17) = permute(x) + 170 (mod 289): the polynomial is linear modulo 17, so
+  // moving along y by a multiple of 17 shifts every hash by a constant. cellular2D's F1
+  // then correlates with itself 51 cells away, and not 50 cells away.
+  for (let x = 0; x < 289; x++) expect(permute(x + 17)).toBe((permute(x) + 170) % 289);
+  const at = (dy) => {
+    const values = [];
+    for (let a = 0; a < 58; a++) for (let b = 0; b < 58; b++) values.push(cpu.cellular2D(a * SPACING + 0.1, b * SPACING + 0.8 + dy)[0]);
+    return values;
+  };
+  const here = at(0);
+  const [r51, r50] = [pearson(here, at(51)), pearson(here, at(50))];
+  console.log(`cellular2D F1 against itself moved along y, N = ${here.length}: 51 cells r ${r51.toFixed(3)}, 50 cells r ${r50.toFixed(3)}`);
+  expect(Math.abs(r51)).toBeGreaterThan(4 / Math.sqrt(here.length));
+  expect(Math.abs(r50)).toBeLessThan(4 / Math.sqrt(here.length));
+});
