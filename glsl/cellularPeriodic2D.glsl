@@ -5,7 +5,7 @@
 //   vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter)
 //
 // period: integers in [1, 289] per axis; the pattern at P and at P + period is the same,
-// so a period.x by period.y square tiles with no seam. The wrap happens on the integer
+// so a period.x by period.y rectangle tiles with no seam. The wrap happens on the integer
 // cell index, before hashing. 289, the plain hash's own repeat, is "untiled".
 // seed: an integer in [0, 16], taken mod 17: 17 mutually uncorrelated patterns. It is
 // hashed in right after the x index, so each column of cells moves by its own amount
@@ -18,7 +18,8 @@
 //
 // Returns vec2(F1, F2) under the metric, from a 3x3 cell search. Euclidean F1 lies in
 // [0, about 1.3]; Manhattan distances are up to sqrt(2) times larger, Chebyshev smaller.
-// Cost: cellular2D plus three permutations (the seed) and the wraps of P's indices.
+// Cost: cellular2D plus three permutations (the seed) and the wraps of P's indices
+// (README: measured).
 // Accuracy: Euclidean as cellular2D. Chebyshev F1 is exact: a point two cells away is more
 // than 1 + 1/14 away on one axis, the point of P's own cell at most 13/14 on each.
 // Manhattan F1 and every F2 can miss a point two cells away (README: how often).

@@ -7,8 +7,8 @@
 // period: integers in [1, 289] per axis; the pattern at P and at P + period is the same,
 // so a box of period.x by period.y by period.z tiles with no seam (a period in z loops an
 // animation). The wrap happens on the integer cell index, before hashing; 289 is "untiled".
-// seed: an integer in [0, 16], taken mod 17; 17 mutually uncorrelated patterns, each a
-// new permutation of the plain hash per column of cubes (see cellularPeriodic2D).
+// seed: an integer in [0, 16], taken mod 17: 17 mutually uncorrelated patterns; each column
+// of cubes moves by its own amount through the plain hash (see cellularPeriodic2D).
 // jitter: in [0, 1], 1.0 by default.
 // Metric: define CELLULAR_METRIC before this snippet (see cellular-metric.glsl);
 // Euclidean by default.
