@@ -6,7 +6,7 @@ import { cellular2D, cellular3D, cellularPeriodic2D, cellularPeriodic3D } from '
 import { vertexSource } from '../src/webgl/sources.js';
 import { createFloatTarget } from '../src/webgl/float-target.js';
 import * as cpu from '../src/cpu/index.js';
-import { webgl2 } from './gl.js';
+import { webgl1, webgl2 } from './gl.js';
 import { randomPoints } from './random.js';
 
 const COUNT = { 2: 20000, 3: 4000 };
@@ -37,6 +37,20 @@ describe.each([2, 3])('%dD search against brute force', (axes) => {
     // Chebyshev F1 is exact by construction (see the GLSL header).
     if (metric === 'chebyshev') expect(missF1).toBe(0);
   });
+});
+
+test.each(['CELLULAR_MANHATTAN', 'CELLULAR_CHEBYSHEV'])('the configurable snippets compile as GLSL ES 1.00 under %s', (metric) => {
+  const gl = webgl1();
+  const fragment = `precision highp float;\n#define CELLULAR_METRIC ${metric}\n${cellularPeriodic2D}\n${cellularPeriodic3D}\nvoid main() {
+  gl_FragColor = vec4(cellularPeriodic2D(gl_FragCoord.xy, vec2(4.0)), cellularPeriodic3D(gl_FragCoord.xyx, vec3(5.0), 3.0, 0.9));
+}\n`;
+  const shader = gl.createShader(gl.FRAGMENT_SHADER);
+  gl.shaderSource(shader, fragment);
+  gl.compileShader(shader);
+  const ok = gl.getShaderParameter(shader, gl.COMPILE_STATUS);
+  const log = gl.getShaderInfoLog(shader);
+  gl.deleteShader(shader);
+  expect(ok, log).toBe(true);
 });
 
 test('CELLULAR_METRIC does not reach the plain functions', () => {
