@@ -1,7 +1,8 @@
 // webgl-cellular: cellular (Worley) noise for WebGL2. The GLSL snippets by name, and the
 // helpers that build WebGL2 programs around them. The CPU reference is webgl-cellular/cpu.
 export { cellular2D, cellular2x2, cellular3D, cellular2x2x2 } from './generated/glsl.js';
-export { variants, outputs } from './variants.js';
+export { cellular2DCell, cellular3DCell, cellular2DEdge, cellular3DEdge, cellular2DGrad, cellular3DGrad } from './generated/glsl.js';
+export { variants, outputs, results } from './variants.js';
 export { CellularError } from './checks.js';
 export { createProgramFromSources } from './webgl/program.js';
 export { renderProgramSources, sampleProgramSources } from './webgl/sources.js';

@@ -1,16 +1,26 @@
-// The catalogue the WebGL2 helpers choose from: each function's GLSL, its dimension and
-// default jitter, and the output mappings a view can show.
+// The catalogue the WebGL2 helpers choose from: each function's GLSL, its dimension,
+// default jitter and result type, what each result type holds, and the output mappings a
+// view can show.
 import * as glsl from './generated/glsl.js';
 
-/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2'} CellularVariant */
-/** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2'} CellularOutput */
+/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2' | 'cellular2DCell' | 'cellular3DCell' | 'cellular2DEdge' | 'cellular3DEdge' | 'cellular2DGrad' | 'cellular3DGrad'} CellularVariant */
+/** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2' | 'value' | 'cell value' | 'shaded'} CellularOutput */
 
-/** Every cellular function: its GLSL source, whether it takes a vec3, its default jitter. */
+/**
+ * Every cellular function: its GLSL source, whether it takes a vec3, its default jitter, and
+ * `returns`, the GLSL type of its result (a key of `results`).
+ */
 export const variants = Object.freeze({
-  cellular2D: Object.freeze({ source: glsl.cellular2D, is3D: false, defaultJitter: 1 }),
-  cellular2x2: Object.freeze({ source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8 }),
-  cellular3D: Object.freeze({ source: glsl.cellular3D, is3D: true, defaultJitter: 1 }),
-  cellular2x2x2: Object.freeze({ source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8 }),
+  cellular2D: Object.freeze({ source: glsl.cellular2D, is3D: false, defaultJitter: 1, returns: 'vec2' }),
+  cellular2x2: Object.freeze({ source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8, returns: 'vec2' }),
+  cellular3D: Object.freeze({ source: glsl.cellular3D, is3D: true, defaultJitter: 1, returns: 'vec2' }),
+  cellular2x2x2: Object.freeze({ source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8, returns: 'vec2' }),
+  cellular2DCell: Object.freeze({ source: glsl.cellular2DCell, is3D: false, defaultJitter: 1, returns: 'cellularCell2D' }),
+  cellular3DCell: Object.freeze({ source: glsl.cellular3DCell, is3D: true, defaultJitter: 1, returns: 'cellularCell3D' }),
+  cellular2DEdge: Object.freeze({ source: glsl.cellular2DEdge, is3D: false, defaultJitter: 1, returns: 'float' }),
+  cellular3DEdge: Object.freeze({ source: glsl.cellular3DEdge, is3D: true, defaultJitter: 1, returns: 'float' }),
+  cellular2DGrad: Object.freeze({ source: glsl.cellular2DGrad, is3D: false, defaultJitter: 1, returns: 'cellularGrad2D' }),
+  cellular3DGrad: Object.freeze({ source: glsl.cellular3DGrad, is3D: true, defaultJitter: 1, returns: 'cellularGrad3D' }),
 });
 
 /** Output mappings, each the name of its GLSL function in glsl/program/outputs.glsl. */
@@ -19,4 +29,27 @@ export const outputs = Object.freeze({
   F2: 'cellularOutputF2',
   'F2-F1': 'cellularOutputF2MinusF1',
   'F1*F2': 'cellularOutputF1TimesF2',
+  value: 'cellularOutputValue',
+  'cell value': 'cellularOutputCellValue',
+  shaded: 'cellularOutputShaded',
+});
+
+const DISTANCES = ['F1', 'F2', 'F2-F1', 'F1*F2'];
+const freeze = (floats, outputNames) => Object.freeze({ floats: Object.freeze(floats), outputs: Object.freeze(outputNames) });
+
+/**
+ * Each result type a function can return: `floats`, the names of the floats the sampler
+ * gives per point, in order (glsl/program/sample.frag packs them); `outputs`, the output
+ * mappings that have an overload for it.
+ */
+export const results = Object.freeze({
+  float: freeze(['value'], ['value']),
+  vec2: freeze(['F1', 'F2'], DISTANCES),
+  cellularCell2D: freeze(['F1', 'F2', 'nearest.x', 'nearest.y', 'second.x', 'second.y', 'value.x', 'value.y'], [...DISTANCES, 'cell value']),
+  cellularCell3D: freeze(
+    ['F1', 'F2', 'nearest.x', 'nearest.y', 'nearest.z', 'second.x', 'second.y', 'second.z', 'value.x', 'value.y'],
+    [...DISTANCES, 'cell value'],
+  ),
+  cellularGrad2D: freeze(['F1', 'F2', 'gradF1.x', 'gradF1.y', 'gradF2.x', 'gradF2.y'], [...DISTANCES, 'shaded']),
+  cellularGrad3D: freeze(['F1', 'F2', 'gradF1.x', 'gradF1.y', 'gradF1.z', 'gradF2.x', 'gradF2.y', 'gradF2.z'], [...DISTANCES, 'shaded']),
 });

@@ -2,6 +2,9 @@
 // an exact brute-force search over the same feature points. Works in Node and browsers.
 import { search2D, search3D } from './search.js';
 import { centredOffset2D, shiftedOffset2D } from './feature-points.js';
+import { cellularCell } from './cell.js';
+import { cellularEdge } from './edge.js';
+import { cellularGrad } from './gradient.js';
 
 /**
  * cellular2D on the CPU: F1 and F2 over a 3x3 cell search, as the GLSL computes them.
@@ -84,3 +87,75 @@ export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
   if (!Object.hasOwn(ANCHORS_3D, layout)) throw unknownLayout(layout, ANCHORS_3D);
   return search3D(x, y, z, jitter, ANCHORS_3D[layout], -2, 2);
 }
+
+/**
+ * @typedef {object} CellularCellResult
+ * @property {[number, number]} F [F1, F2], equal to the plain function's bit for bit
+ * @property {number[]} nearest the nearest feature point, in P's coordinates
+ * @property {number[]} second the second-nearest feature point, in P's coordinates
+ * @property {[number, number]} value per-cell values in [0, 1) of the nearest and second cells
+ */
+
+/**
+ * @typedef {object} CellularGradResult
+ * @property {[number, number]} F [F1, F2], equal to the plain function's bit for bit
+ * @property {number[]} gradF1 the gradient of F1, a unit vector (zero where F1 = 0)
+ * @property {number[]} gradF2 the gradient of F2, a unit vector (zero where F2 = 0)
+ */
+
+/**
+ * cellular2DCell on the CPU: cellular2D with the nearest two feature points and their cells' values.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularCellResult}
+ */
+export const cellular2DCell = (x, y, jitter = 1) => cellularCell([x, y], jitter);
+
+/**
+ * cellular3DCell on the CPU: cellular3D with the nearest two feature points and their cells' values.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularCellResult}
+ */
+export const cellular3DCell = (x, y, z, jitter = 1) => cellularCell([x, y, z], jitter);
+
+/**
+ * cellular2DEdge on the CPU: the distance from P to the border of its Voronoi cell.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {number}
+ */
+export const cellular2DEdge = (x, y, jitter = 1) => cellularEdge([x, y], jitter);
+
+/**
+ * cellular3DEdge on the CPU: the distance from P to the border of its Voronoi cell.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {number}
+ */
+export const cellular3DEdge = (x, y, z, jitter = 1) => cellularEdge([x, y, z], jitter);
+
+/**
+ * cellular2DGrad on the CPU: cellular2D with the analytic gradients of F1 and F2.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularGradResult}
+ */
+export const cellular2DGrad = (x, y, jitter = 1) => cellularGrad([x, y], jitter);
+
+/**
+ * cellular3DGrad on the CPU: cellular3D with the analytic gradients of F1 and F2.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularGradResult}
+ */
+export const cellular3DGrad = (x, y, z, jitter = 1) => cellularGrad([x, y, z], jitter);

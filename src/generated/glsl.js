@@ -22,13 +22,16 @@ export const cellular2D = /* glsl */ `// webgl-cellular: cellular2D, 2D cellular
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -104,6 +107,623 @@ vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
 #endif
 `;
 
+/** GLSL source of `cellular2DCell`, self-contained (helpers included, include-guarded). */
+export const cellular2DCell = /* glsl */ `// webgl-cellular: cellular2DCell, cellular2D that also says which cells are nearest.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   cellularCell2D cellular2DCell(vec2 P)                 jitter 1.0
+//   cellularCell2D cellular2DCell(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns a cellularCell2D:
+//   F        vec2(F1, F2), equal to cellular2D(P, jitter) bit for bit
+//   nearest  the nearest feature point, in P's coordinates
+//   second   the second-nearest feature point, in P's coordinates
+//   value    x: a value in [0, 1) fixed per cell of the nearest point, y: of the second;
+//            one of 289 levels, from a further hash of the cell's hash (uncorrelated with
+//            the point's position in its cell). Colour cells flat, or index per-cell data.
+// Cost: cellular2D plus a scalar pass that keeps two cell indices, and two more hashes.
+// Precision: the positions are floor(P) + a small offset, rounded once: exact to the
+// float32 spacing at |P| (1/128 near 1e5).
+// webgl-cellular: which cells of cellular2D's 3x3 block hold the nearest and second-nearest
+// feature points, and where a given cell's feature point lies. Shared by cellular2DCell,
+// cellular2DEdge and cellular2DGrad.
+//
+// The squared distances come from cellular2D's own column helper, so the F1 and F2 found
+// here are cellular2D's, bit for bit. Cells are offsets from P's cell, in [-1, 1]^2 here.
+// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular2D(vec2 P)                 jitter 1.0
+//   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
+// Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2D_GLSL
+#define CELLULAR_2D_GLSL
+
+// Squared distances from Pf to the feature points of the column of cells at x offset i
+// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1). hx is the column's x hash.
+vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
+  vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 left = cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
+  vec3 middle = cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
+  vec3 right = cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_NEAREST_2D_GLSL
+#define CELLULAR_NEAREST_2D_GLSL
+
+// The hash cellular2D gives the cell at offset c from the cell Pi = mod289(floor(P)).
+float cellular2DHash(vec2 Pi, vec2 c) {
+  return cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y);
+}
+
+// The feature point's offset from its cell centre, before jitter, for the hash h.
+vec2 cellular2DOffset(float h) {
+  return vec2(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
+              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
+}
+
+// P minus the feature point of the cell at offset c, with the operations of cellular2D.
+vec2 cellular2DDelta(vec2 Pi, vec2 Pf, vec2 c, float jitter) {
+  return Pf - (c + 0.5) + jitter * cellular2DOffset(cellular2DHash(Pi, c));
+}
+
+// Folds the squared distance d of cell c's point into the nearest two: dist holds their
+// squared distances, cells.xy the nearest cell and cells.zw the second.
+void cellularKeepNearest(inout vec2 dist, inout vec4 cells, float d, vec2 c) {
+  if (d < dist.x) {
+    dist = vec2(d, dist.x);
+    cells = vec4(c, cells.xy);
+  } else if (d < dist.y) {
+    dist.y = d;
+    cells.zw = c;
+  }
+}
+
+void cellularKeepNearest(inout vec2 dist, inout vec4 cells, vec3 column, float i) {
+  cellularKeepNearest(dist, cells, column.x, vec2(i, -1.0));
+  cellularKeepNearest(dist, cells, column.y, vec2(i, 0.0));
+  cellularKeepNearest(dist, cells, column.z, vec2(i, 1.0));
+}
+
+// F1^2 and F2^2 of cellular2D, and in cells the offsets of the cells that give them.
+vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 12.5)
+  cells = vec4(0.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter), 1.0);
+  return dist;
+}
+
+#endif
+#ifndef CELLULAR_2D_CELL_GLSL
+#define CELLULAR_2D_CELL_GLSL
+
+struct cellularCell2D {
+  vec2 F;
+  vec2 nearest;
+  vec2 second;
+  vec2 value;
+};
+
+cellularCell2D cellular2DCell(vec2 P, float jitter) {
+  vec4 cells;
+  vec2 dist = cellular2DNearestCells(P, jitter, cells);
+  vec2 Pi = cellularMod289(floor(P));
+  float h1 = cellular2DHash(Pi, cells.xy);
+  float h2 = cellular2DHash(Pi, cells.zw);
+  cellularCell2D cell;
+  cell.F = sqrt(dist);
+  cell.nearest = floor(P) + (cells.xy + 0.5 - jitter * cellular2DOffset(h1));
+  cell.second = floor(P) + (cells.zw + 0.5 - jitter * cellular2DOffset(h2));
+  cell.value = vec2(cellularPermute(h1), cellularPermute(h2)) * (1.0 / 289.0);
+  return cell;
+}
+
+cellularCell2D cellular2DCell(vec2 P) { return cellular2DCell(P, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular2DEdge`, self-contained (helpers included, include-guarded). */
+export const cellular2DEdge = /* glsl */ `// webgl-cellular: cellular2DEdge, the exact distance from P to the edge of its Voronoi cell.
+// Feature points: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Two-pass edge
+// distance: Inigo Quilez, "Voronoi edges" (2012). Written anew here.
+//
+//   float cellular2DEdge(vec2 P)                 jitter 1.0
+//   float cellular2DEdge(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns the Euclidean distance from P to the nearest point of the border of the cell of
+// cellular2D's nearest feature point a: the minimum, over the other points b, of P's
+// distance to the perpendicular bisector of a and b. 0 on the border, at most about 0.9.
+// Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
+// threshold on it draws borders of even width.
+// Cost: the 9 points of cellular2D, then 24 bisectors around a's cell: about 4x cellular2D.
+// Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a; every
+// neighbour lies within 2 cells of a's cell in each axis (checked exhaustively over the
+// 289x289 period at several jitters, see test/edge.test.js), so the 5x5 block is exact.
+// webgl-cellular: which cells of cellular2D's 3x3 block hold the nearest and second-nearest
+// feature points, and where a given cell's feature point lies. Shared by cellular2DCell,
+// cellular2DEdge and cellular2DGrad.
+//
+// The squared distances come from cellular2D's own column helper, so the F1 and F2 found
+// here are cellular2D's, bit for bit. Cells are offsets from P's cell, in [-1, 1]^2 here.
+// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular2D(vec2 P)                 jitter 1.0
+//   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
+// Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2D_GLSL
+#define CELLULAR_2D_GLSL
+
+// Squared distances from Pf to the feature points of the column of cells at x offset i
+// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1). hx is the column's x hash.
+vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
+  vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 left = cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
+  vec3 middle = cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
+  vec3 right = cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_NEAREST_2D_GLSL
+#define CELLULAR_NEAREST_2D_GLSL
+
+// The hash cellular2D gives the cell at offset c from the cell Pi = mod289(floor(P)).
+float cellular2DHash(vec2 Pi, vec2 c) {
+  return cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y);
+}
+
+// The feature point's offset from its cell centre, before jitter, for the hash h.
+vec2 cellular2DOffset(float h) {
+  return vec2(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
+              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
+}
+
+// P minus the feature point of the cell at offset c, with the operations of cellular2D.
+vec2 cellular2DDelta(vec2 Pi, vec2 Pf, vec2 c, float jitter) {
+  return Pf - (c + 0.5) + jitter * cellular2DOffset(cellular2DHash(Pi, c));
+}
+
+// Folds the squared distance d of cell c's point into the nearest two: dist holds their
+// squared distances, cells.xy the nearest cell and cells.zw the second.
+void cellularKeepNearest(inout vec2 dist, inout vec4 cells, float d, vec2 c) {
+  if (d < dist.x) {
+    dist = vec2(d, dist.x);
+    cells = vec4(c, cells.xy);
+  } else if (d < dist.y) {
+    dist.y = d;
+    cells.zw = c;
+  }
+}
+
+void cellularKeepNearest(inout vec2 dist, inout vec4 cells, vec3 column, float i) {
+  cellularKeepNearest(dist, cells, column.x, vec2(i, -1.0));
+  cellularKeepNearest(dist, cells, column.y, vec2(i, 0.0));
+  cellularKeepNearest(dist, cells, column.z, vec2(i, 1.0));
+}
+
+// F1^2 and F2^2 of cellular2D, and in cells the offsets of the cells that give them.
+vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 12.5)
+  cells = vec4(0.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter), 1.0);
+  return dist;
+}
+
+#endif
+#ifndef CELLULAR_2D_EDGE_GLSL
+#define CELLULAR_2D_EDGE_GLSL
+
+float cellular2DEdge(vec2 P, float jitter) {
+  vec4 cells;
+  cellular2DNearestCells(P, jitter, cells);
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec2 a = cellular2DDelta(Pi, Pf, cells.xy, jitter);
+  float edge = 100.0; // above any distance to a bisector in the block
+  for (int i = -2; i <= 2; i++) {
+    for (int j = -2; j <= 2; j++) {
+      if (i == 0 && j == 0) continue;
+      vec2 b = cellular2DDelta(Pi, Pf, cells.xy + vec2(float(i), float(j)), jitter);
+      // With a and b as P minus each point: dot(midpoint - P, unit vector from a to b).
+      edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+    }
+  }
+  return edge;
+}
+
+float cellular2DEdge(vec2 P) { return cellular2DEdge(P, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular2DGrad`, self-contained (helpers included, include-guarded). */
+export const cellular2DGrad = /* glsl */ `// webgl-cellular: cellular2DGrad, cellular2D with the analytic gradients of F1 and F2.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   cellularGrad2D cellular2DGrad(vec2 P)                 jitter 1.0
+//   cellularGrad2D cellular2DGrad(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns a cellularGrad2D:
+//   F       vec2(F1, F2), equal to cellular2D(P, jitter) bit for bit
+//   gradF1  the gradient of F1 at P: the unit vector from the nearest point towards P
+//   gradF2  the gradient of F2 at P, likewise from the second-nearest point
+// F is the distance to a fixed point within a cell, so its gradient is (P - point) / F,
+// of length 1; it jumps across cell borders, where F is not differentiable. At a feature
+// point itself (F = 0) it is not defined; this returns a zero vector there.
+// Use: bump mapping and normals, e.g. normalize(vec3(-strength * gradF1, 1.0)).
+// Cost: cellular2D plus a scalar pass that keeps two cell indices, and two more points.
+// webgl-cellular: which cells of cellular2D's 3x3 block hold the nearest and second-nearest
+// feature points, and where a given cell's feature point lies. Shared by cellular2DCell,
+// cellular2DEdge and cellular2DGrad.
+//
+// The squared distances come from cellular2D's own column helper, so the F1 and F2 found
+// here are cellular2D's, bit for bit. Cells are offsets from P's cell, in [-1, 1]^2 here.
+// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular2D(vec2 P)                 jitter 1.0
+//   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
+// Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2D_GLSL
+#define CELLULAR_2D_GLSL
+
+// Squared distances from Pf to the feature points of the column of cells at x offset i
+// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1). hx is the column's x hash.
+vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
+  vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 left = cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
+  vec3 middle = cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
+  vec3 right = cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_NEAREST_2D_GLSL
+#define CELLULAR_NEAREST_2D_GLSL
+
+// The hash cellular2D gives the cell at offset c from the cell Pi = mod289(floor(P)).
+float cellular2DHash(vec2 Pi, vec2 c) {
+  return cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y);
+}
+
+// The feature point's offset from its cell centre, before jitter, for the hash h.
+vec2 cellular2DOffset(float h) {
+  return vec2(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
+              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
+}
+
+// P minus the feature point of the cell at offset c, with the operations of cellular2D.
+vec2 cellular2DDelta(vec2 Pi, vec2 Pf, vec2 c, float jitter) {
+  return Pf - (c + 0.5) + jitter * cellular2DOffset(cellular2DHash(Pi, c));
+}
+
+// Folds the squared distance d of cell c's point into the nearest two: dist holds their
+// squared distances, cells.xy the nearest cell and cells.zw the second.
+void cellularKeepNearest(inout vec2 dist, inout vec4 cells, float d, vec2 c) {
+  if (d < dist.x) {
+    dist = vec2(d, dist.x);
+    cells = vec4(c, cells.xy);
+  } else if (d < dist.y) {
+    dist.y = d;
+    cells.zw = c;
+  }
+}
+
+void cellularKeepNearest(inout vec2 dist, inout vec4 cells, vec3 column, float i) {
+  cellularKeepNearest(dist, cells, column.x, vec2(i, -1.0));
+  cellularKeepNearest(dist, cells, column.y, vec2(i, 0.0));
+  cellularKeepNearest(dist, cells, column.z, vec2(i, 1.0));
+}
+
+// F1^2 and F2^2 of cellular2D, and in cells the offsets of the cells that give them.
+vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 12.5)
+  cells = vec4(0.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);
+  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter), 1.0);
+  return dist;
+}
+
+#endif
+#ifndef CELLULAR_2D_GRAD_GLSL
+#define CELLULAR_2D_GRAD_GLSL
+
+struct cellularGrad2D {
+  vec2 F;
+  vec2 gradF1;
+  vec2 gradF2;
+};
+
+cellularGrad2D cellular2DGrad(vec2 P, float jitter) {
+  vec4 cells;
+  vec2 dist = cellular2DNearestCells(P, jitter, cells);
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  cellularGrad2D result;
+  result.F = sqrt(dist);
+  // The same deltas whose squared lengths are F1^2 and F2^2.
+  vec2 d1 = cellular2DDelta(Pi, Pf, cells.xy, jitter);
+  vec2 d2 = cellular2DDelta(Pi, Pf, cells.zw, jitter);
+  result.gradF1 = result.F.x > 0.0 ? d1 / result.F.x : vec2(0.0);
+  result.gradF2 = result.F.y > 0.0 ? d2 / result.F.y : vec2(0.0);
+  return result;
+}
+
+cellularGrad2D cellular2DGrad(vec2 P) { return cellular2DGrad(P, 1.0); }
+
+#endif
+`;
+
 /** GLSL source of `cellular2x2`, self-contained (helpers included, include-guarded). */
 export const cellular2x2 = /* glsl */ `// webgl-cellular: cellular2x2, fast 2D cellular (Worley) noise over a 2x2 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
@@ -127,13 +747,16 @@ export const cellular2x2 = /* glsl */ `// webgl-cellular: cellular2x2, fast 2D c
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -220,13 +843,16 @@ export const cellular2x2x2 = /* glsl */ `// webgl-cellular: cellular2x2x2, fast 
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -323,13 +949,16 @@ export const cellular3D = /* glsl */ `// webgl-cellular: cellular3D, 3D cellular
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -415,6 +1044,686 @@ vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
 #endif
 `;
 
+/** GLSL source of `cellular3DCell`, self-contained (helpers included, include-guarded). */
+export const cellular3DCell = /* glsl */ `// webgl-cellular: cellular3DCell, cellular3D that also says which cubes are nearest.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   cellularCell3D cellular3DCell(vec3 P)                 jitter 1.0
+//   cellularCell3D cellular3DCell(vec3 P, float jitter)   jitter in [0, 1]
+//
+// Returns a cellularCell3D:
+//   F        vec2(F1, F2), equal to cellular3D(P, jitter) bit for bit
+//   nearest  the nearest feature point, in P's coordinates
+//   second   the second-nearest feature point, in P's coordinates
+//   value    x: a value in [0, 1) fixed per cube of the nearest point, y: of the second;
+//            one of 289 levels, from a further hash of the cube's hash (uncorrelated with
+//            the point's position in its cube). Colour cells flat, or index per-cell data.
+// Cost: cellular3D plus a scalar pass that keeps two cube indices, and two more hashes.
+// Precision: the positions are floor(P) + a small offset, rounded once: exact to the
+// float32 spacing at |P| (1/128 near 1e5).
+// webgl-cellular: which cubes of cellular3D's 3x3x3 block hold the nearest and
+// second-nearest feature points, and where a given cube's feature point lies. Shared by
+// cellular3DCell, cellular3DEdge and cellular3DGrad.
+//
+// The squared distances come from cellular3D's own row helper, so the F1 and F2 found
+// here are cellular3D's, bit for bit. Cells are offsets from P's cube, in [-1, 1]^3 here.
+// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular3D(vec3 P)                 jitter 1.0
+//   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
+// Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_3D_GLSL
+#define CELLULAR_3D_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's hash.
+vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter) {
+  vec3 h = cellularPermute(hxy + Piz + k);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - j + jitter * oy;
+  vec3 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular3D(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec3 d0 = cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter);
+  vec3 d1 = cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter));
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_NEAREST_3D_GLSL
+#define CELLULAR_NEAREST_3D_GLSL
+
+// The hash cellular3D gives the cube at offset c from the cube Pi = mod289(floor(P)).
+float cellular3DHash(vec3 Pi, vec3 c) {
+  return cellularPermute(cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y) + Pi.z + c.z);
+}
+
+// The feature point's offset from its cube centre, before jitter, for the hash h.
+vec3 cellular3DOffset(float h) {
+  return vec3(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
+              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0),
+              floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+}
+
+// P minus the feature point of the cube at offset c, with the operations of cellular3D.
+vec3 cellular3DDelta(vec3 Pi, vec3 Pc, vec3 c, float jitter) {
+  return Pc - c + jitter * cellular3DOffset(cellular3DHash(Pi, c));
+}
+
+// Folds the squared distance d of cube c's point into the nearest two: dist holds their
+// squared distances, c1 the nearest cube and c2 the second.
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, float d, vec3 c) {
+  if (d < dist.x) {
+    dist = vec2(d, dist.x);
+    c2 = c1;
+    c1 = c;
+  } else if (d < dist.y) {
+    dist.y = d;
+    c2 = c;
+  }
+}
+
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, vec3 row, float j, float k) {
+  cellularKeepNearest(dist, c1, c2, row.x, vec3(-1.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.y, vec3(0.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.z, vec3(1.0, j, k));
+}
+
+// F1^2 and F2^2 of cellular3D, and in c1, c2 the offsets of the cubes that give them.
+vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  c1 = vec3(0.0);
+  c2 = vec3(0.0);
+  for (int k = -1; k <= 1; k++) {
+    float z = float(k);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
+  }
+  return dist;
+}
+
+#endif
+#ifndef CELLULAR_3D_CELL_GLSL
+#define CELLULAR_3D_CELL_GLSL
+
+struct cellularCell3D {
+  vec2 F;
+  vec3 nearest;
+  vec3 second;
+  vec2 value;
+};
+
+cellularCell3D cellular3DCell(vec3 P, float jitter) {
+  vec3 c1;
+  vec3 c2;
+  vec2 dist = cellular3DNearestCells(P, jitter, c1, c2);
+  vec3 Pi = cellularMod289(floor(P));
+  float h1 = cellular3DHash(Pi, c1);
+  float h2 = cellular3DHash(Pi, c2);
+  cellularCell3D cell;
+  cell.F = sqrt(dist);
+  cell.nearest = floor(P) + (c1 + 0.5 - jitter * cellular3DOffset(h1));
+  cell.second = floor(P) + (c2 + 0.5 - jitter * cellular3DOffset(h2));
+  cell.value = vec2(cellularPermute(h1), cellularPermute(h2)) * (1.0 / 289.0);
+  return cell;
+}
+
+cellularCell3D cellular3DCell(vec3 P) { return cellular3DCell(P, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular3DEdge`, self-contained (helpers included, include-guarded). */
+export const cellular3DEdge = /* glsl */ `// webgl-cellular: cellular3DEdge, the exact distance from P to the face of its Voronoi cell.
+// Feature points: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Two-pass edge
+// distance: Inigo Quilez, "Voronoi edges" (2012). Written anew here.
+//
+//   float cellular3DEdge(vec3 P)                 jitter 1.0
+//   float cellular3DEdge(vec3 P, float jitter)   jitter in [0, 1]
+//
+// Returns the Euclidean distance from P to the nearest point of the border of the cell of
+// cellular3D's nearest feature point a: the minimum, over the other points b, of P's
+// distance to the bisecting plane of a and b. 0 on the border.
+// Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
+// threshold on it draws walls of even thickness.
+// Cost: the 27 points of cellular3D, then 124 bisectors around a's cube: the costliest
+// function here, about 5x cellular3D.
+// Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a, and every
+// neighbour found lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
+// it (see test/edge.test.js for what was checked).
+// webgl-cellular: which cubes of cellular3D's 3x3x3 block hold the nearest and
+// second-nearest feature points, and where a given cube's feature point lies. Shared by
+// cellular3DCell, cellular3DEdge and cellular3DGrad.
+//
+// The squared distances come from cellular3D's own row helper, so the F1 and F2 found
+// here are cellular3D's, bit for bit. Cells are offsets from P's cube, in [-1, 1]^3 here.
+// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular3D(vec3 P)                 jitter 1.0
+//   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
+// Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_3D_GLSL
+#define CELLULAR_3D_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's hash.
+vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter) {
+  vec3 h = cellularPermute(hxy + Piz + k);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - j + jitter * oy;
+  vec3 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular3D(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec3 d0 = cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter);
+  vec3 d1 = cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter));
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_NEAREST_3D_GLSL
+#define CELLULAR_NEAREST_3D_GLSL
+
+// The hash cellular3D gives the cube at offset c from the cube Pi = mod289(floor(P)).
+float cellular3DHash(vec3 Pi, vec3 c) {
+  return cellularPermute(cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y) + Pi.z + c.z);
+}
+
+// The feature point's offset from its cube centre, before jitter, for the hash h.
+vec3 cellular3DOffset(float h) {
+  return vec3(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
+              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0),
+              floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+}
+
+// P minus the feature point of the cube at offset c, with the operations of cellular3D.
+vec3 cellular3DDelta(vec3 Pi, vec3 Pc, vec3 c, float jitter) {
+  return Pc - c + jitter * cellular3DOffset(cellular3DHash(Pi, c));
+}
+
+// Folds the squared distance d of cube c's point into the nearest two: dist holds their
+// squared distances, c1 the nearest cube and c2 the second.
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, float d, vec3 c) {
+  if (d < dist.x) {
+    dist = vec2(d, dist.x);
+    c2 = c1;
+    c1 = c;
+  } else if (d < dist.y) {
+    dist.y = d;
+    c2 = c;
+  }
+}
+
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, vec3 row, float j, float k) {
+  cellularKeepNearest(dist, c1, c2, row.x, vec3(-1.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.y, vec3(0.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.z, vec3(1.0, j, k));
+}
+
+// F1^2 and F2^2 of cellular3D, and in c1, c2 the offsets of the cubes that give them.
+vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  c1 = vec3(0.0);
+  c2 = vec3(0.0);
+  for (int k = -1; k <= 1; k++) {
+    float z = float(k);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
+  }
+  return dist;
+}
+
+#endif
+#ifndef CELLULAR_3D_EDGE_GLSL
+#define CELLULAR_3D_EDGE_GLSL
+
+float cellular3DEdge(vec3 P, float jitter) {
+  vec3 c1;
+  vec3 c2;
+  cellular3DNearestCells(P, jitter, c1, c2);
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 a = cellular3DDelta(Pi, Pc, c1, jitter);
+  float edge = 100.0; // above any distance to a bisector in the block
+  for (int i = -2; i <= 2; i++) {
+    for (int j = -2; j <= 2; j++) {
+      for (int k = -2; k <= 2; k++) {
+        if (i == 0 && j == 0 && k == 0) continue;
+        vec3 b = cellular3DDelta(Pi, Pc, c1 + vec3(float(i), float(j), float(k)), jitter);
+        // With a and b as P minus each point: dot(midpoint - P, unit vector from a to b).
+        edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+      }
+    }
+  }
+  return edge;
+}
+
+float cellular3DEdge(vec3 P) { return cellular3DEdge(P, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular3DGrad`, self-contained (helpers included, include-guarded). */
+export const cellular3DGrad = /* glsl */ `// webgl-cellular: cellular3DGrad, cellular3D with the analytic gradients of F1 and F2.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   cellularGrad3D cellular3DGrad(vec3 P)                 jitter 1.0
+//   cellularGrad3D cellular3DGrad(vec3 P, float jitter)   jitter in [0, 1]
+//
+// Returns a cellularGrad3D:
+//   F       vec2(F1, F2), equal to cellular3D(P, jitter) bit for bit
+//   gradF1  the gradient of F1 at P: the unit vector from the nearest point towards P
+//   gradF2  the gradient of F2 at P, likewise from the second-nearest point
+// F is the distance to a fixed point within a cell, so its gradient is (P - point) / F,
+// of length 1; it jumps across cell borders, where F is not differentiable. At a feature
+// point itself (F = 0) it is not defined; this returns a zero vector there.
+// Use: normals of displaced surfaces, e.g. n - strength * (gradF1 - dot(gradF1, n) * n).
+// Cost: cellular3D plus a scalar pass that keeps two cube indices, and two more points.
+// webgl-cellular: which cubes of cellular3D's 3x3x3 block hold the nearest and
+// second-nearest feature points, and where a given cube's feature point lies. Shared by
+// cellular3DCell, cellular3DEdge and cellular3DGrad.
+//
+// The squared distances come from cellular3D's own row helper, so the F1 and F2 found
+// here are cellular3D's, bit for bit. Cells are offsets from P's cube, in [-1, 1]^3 here.
+// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
+//
+//   vec2 cellular3D(vec3 P)                 jitter 1.0
+//   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
+//
+// Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
+// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
+// Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
+// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_3D_GLSL
+#define CELLULAR_3D_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's hash.
+vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter) {
+  vec3 h = cellularPermute(hxy + Piz + k);
+  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - j + jitter * oy;
+  vec3 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular3D(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec3 d0 = cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter);
+  vec3 d1 = cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter));
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif
+#ifndef CELLULAR_NEAREST_3D_GLSL
+#define CELLULAR_NEAREST_3D_GLSL
+
+// The hash cellular3D gives the cube at offset c from the cube Pi = mod289(floor(P)).
+float cellular3DHash(vec3 Pi, vec3 c) {
+  return cellularPermute(cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y) + Pi.z + c.z);
+}
+
+// The feature point's offset from its cube centre, before jitter, for the hash h.
+vec3 cellular3DOffset(float h) {
+  return vec3(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
+              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0),
+              floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+}
+
+// P minus the feature point of the cube at offset c, with the operations of cellular3D.
+vec3 cellular3DDelta(vec3 Pi, vec3 Pc, vec3 c, float jitter) {
+  return Pc - c + jitter * cellular3DOffset(cellular3DHash(Pi, c));
+}
+
+// Folds the squared distance d of cube c's point into the nearest two: dist holds their
+// squared distances, c1 the nearest cube and c2 the second.
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, float d, vec3 c) {
+  if (d < dist.x) {
+    dist = vec2(d, dist.x);
+    c2 = c1;
+    c1 = c;
+  } else if (d < dist.y) {
+    dist.y = d;
+    c2 = c;
+  }
+}
+
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, vec3 row, float j, float k) {
+  cellularKeepNearest(dist, c1, c2, row.x, vec3(-1.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.y, vec3(0.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.z, vec3(1.0, j, k));
+}
+
+// F1^2 and F2^2 of cellular3D, and in c1, c2 the offsets of the cubes that give them.
+vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  c1 = vec3(0.0);
+  c2 = vec3(0.0);
+  for (int k = -1; k <= 1; k++) {
+    float z = float(k);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
+  }
+  return dist;
+}
+
+#endif
+#ifndef CELLULAR_3D_GRAD_GLSL
+#define CELLULAR_3D_GRAD_GLSL
+
+struct cellularGrad3D {
+  vec2 F;
+  vec3 gradF1;
+  vec3 gradF2;
+};
+
+cellularGrad3D cellular3DGrad(vec3 P, float jitter) {
+  vec3 c1;
+  vec3 c2;
+  vec2 dist = cellular3DNearestCells(P, jitter, c1, c2);
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  cellularGrad3D result;
+  result.F = sqrt(dist);
+  // The same deltas whose squared lengths are F1^2 and F2^2.
+  vec3 d1 = cellular3DDelta(Pi, Pc, c1, jitter);
+  vec3 d2 = cellular3DDelta(Pi, Pc, c2, jitter);
+  result.gradF1 = result.F.x > 0.0 ? d1 / result.F.x : vec3(0.0);
+  result.gradF2 = result.F.y > 0.0 ? d2 / result.F.y : vec3(0.0);
+  return result;
+}
+
+cellularGrad3D cellular3DGrad(vec3 P) { return cellular3DGrad(P, 1.0); }
+
+#endif
+`;
+
 /** Program templates used by the WebGL2 helpers (internal). */
 export const programTemplates = {
   "fullscreen.vert": /* glsl */ `// One triangle that covers the viewport, made from gl_VertexID alone: no buffers.
@@ -423,11 +1732,54 @@ void main() {
   gl_Position = vec4(corner * 4.0 - 1.0, 0.0, 1.0);
 }
 `,
-  "outputs.glsl": /* glsl */ `// Output mappings of F = vec2(F1, F2) to the one value a view shows.
+  "outputs.glsl": /* glsl */ `// Output mappings of a cellular function's result to the one value a view shows. Each
+// mapping is overloaded for the result types it can read (src/variants.js, results); the
+// overloads for a struct exist only when that struct's snippet is in the shader.
 float cellularOutputF1(vec2 F) { return F.x; }
 float cellularOutputF2(vec2 F) { return F.y; }
 float cellularOutputF2MinusF1(vec2 F) { return F.y - F.x; }
 float cellularOutputF1TimesF2(vec2 F) { return F.x * F.y; }
+
+float cellularOutputValue(float value) { return value; }
+
+// Lambert shading of the height field F1 lit from the upper left, through its gradient.
+float cellularShade(vec2 gradF1) {
+  vec3 normal = normalize(vec3(-0.5 * gradF1, 1.0));
+  return max(dot(normal, normalize(vec3(-1.0, 1.0, 1.5))), 0.0);
+}
+
+#ifdef CELLULAR_2D_CELL_GLSL
+float cellularOutputF1(cellularCell2D c) { return c.F.x; }
+float cellularOutputF2(cellularCell2D c) { return c.F.y; }
+float cellularOutputF2MinusF1(cellularCell2D c) { return c.F.y - c.F.x; }
+float cellularOutputF1TimesF2(cellularCell2D c) { return c.F.x * c.F.y; }
+float cellularOutputCellValue(cellularCell2D c) { return c.value.x; }
+#endif
+
+#ifdef CELLULAR_3D_CELL_GLSL
+float cellularOutputF1(cellularCell3D c) { return c.F.x; }
+float cellularOutputF2(cellularCell3D c) { return c.F.y; }
+float cellularOutputF2MinusF1(cellularCell3D c) { return c.F.y - c.F.x; }
+float cellularOutputF1TimesF2(cellularCell3D c) { return c.F.x * c.F.y; }
+float cellularOutputCellValue(cellularCell3D c) { return c.value.x; }
+#endif
+
+#ifdef CELLULAR_2D_GRAD_GLSL
+float cellularOutputF1(cellularGrad2D g) { return g.F.x; }
+float cellularOutputF2(cellularGrad2D g) { return g.F.y; }
+float cellularOutputF2MinusF1(cellularGrad2D g) { return g.F.y - g.F.x; }
+float cellularOutputF1TimesF2(cellularGrad2D g) { return g.F.x * g.F.y; }
+float cellularOutputShaded(cellularGrad2D g) { return cellularShade(g.gradF1); }
+#endif
+
+#ifdef CELLULAR_3D_GRAD_GLSL
+float cellularOutputF1(cellularGrad3D g) { return g.F.x; }
+float cellularOutputF2(cellularGrad3D g) { return g.F.y; }
+float cellularOutputF2MinusF1(cellularGrad3D g) { return g.F.y - g.F.x; }
+float cellularOutputF1TimesF2(cellularGrad3D g) { return g.F.x * g.F.y; }
+// The view is a z slice, so the shading reads the in-plane part of the gradient.
+float cellularOutputShaded(cellularGrad3D g) { return cellularShade(g.gradF1.xy); }
+#endif
 `,
   "render.frag": /* glsl */ `// The fragment shader around one cellular function. The JS helper defines, before this:
 //   CELLULAR_VALUE(P, jitter)  the value to show at P, e.g. cellularOutputF1(cellular2D(P, jitter))
@@ -456,22 +1808,53 @@ void main() {
 }
 `,
   "sample.frag": /* glsl */ `// Evaluates one cellular function at points read from an RGBA32F texture, one texel per
-// fragment, and writes vec4(F1, F2, 0, 1). The points reach the function bit for bit, so
-// the GPU and the CPU reference see the same float32 inputs. The JS helper defines
-// CELLULAR_FUNCTION and, for a vec3 function, CELLULAR_3D.
+// fragment, and writes four floats of its result: part u_part of the packing below, in
+// the order of floats in src/variants.js (results). A vec2(F1, F2) is one part,
+// vec4(F1, F2, 0, 1). The points reach the function bit for bit, so the GPU and the CPU
+// reference see the same float32 inputs. The JS helper defines CELLULAR_FUNCTION and, for
+// a vec3 function, CELLULAR_3D.
 uniform highp sampler2D u_points;
 uniform float u_jitter;
+uniform int u_part;
 
 out vec4 cellularColor;
+
+vec4 cellularPart(float value, int part) { return vec4(value, 0.0, 0.0, 1.0); }
+vec4 cellularPart(vec2 F, int part) { return vec4(F, 0.0, 1.0); }
+
+#ifdef CELLULAR_2D_CELL_GLSL
+vec4 cellularPart(cellularCell2D c, int part) {
+  return part == 0 ? vec4(c.F, c.nearest) : vec4(c.second, c.value);
+}
+#endif
+
+#ifdef CELLULAR_3D_CELL_GLSL
+vec4 cellularPart(cellularCell3D c, int part) {
+  if (part == 0) return vec4(c.F, c.nearest.xy);
+  if (part == 1) return vec4(c.nearest.z, c.second);
+  return vec4(c.value, 0.0, 1.0);
+}
+#endif
+
+#ifdef CELLULAR_2D_GRAD_GLSL
+vec4 cellularPart(cellularGrad2D g, int part) {
+  return part == 0 ? vec4(g.F, g.gradF1) : vec4(g.gradF2, 0.0, 1.0);
+}
+#endif
+
+#ifdef CELLULAR_3D_GRAD_GLSL
+vec4 cellularPart(cellularGrad3D g, int part) {
+  return part == 0 ? vec4(g.F, g.gradF1.xy) : vec4(g.gradF1.z, g.gradF2);
+}
+#endif
 
 void main() {
   vec4 point = texelFetch(u_points, ivec2(gl_FragCoord.xy), 0);
 #ifdef CELLULAR_3D
-  vec2 F = CELLULAR_FUNCTION(point.xyz, u_jitter);
+  cellularColor = cellularPart(CELLULAR_FUNCTION(point.xyz, u_jitter), u_part);
 #else
-  vec2 F = CELLULAR_FUNCTION(point.xy, u_jitter);
+  cellularColor = cellularPart(CELLULAR_FUNCTION(point.xy, u_jitter), u_part);
 #endif
-  cellularColor = vec4(F, 0.0, 1.0);
 }
 `,
 };

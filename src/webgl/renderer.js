@@ -1,7 +1,7 @@
 // A ready program that draws one cellular function through one output mapping, to the
 // canvas or to a float target, with scale, offset, jitter and z as uniforms.
 import { CellularError, checkChoice, checkKeys, checkNumber, checkWebGL2 } from '../checks.js';
-import { variants, outputs } from '../variants.js';
+import { variants, outputs, results } from '../variants.js';
 import { createProgramFromSources } from './program.js';
 import { renderProgramSources } from './sources.js';
 import { checkFloatTarget } from './float-target.js';
@@ -38,6 +38,10 @@ export function createCellularRenderer(gl, options = {}) {
   const { variant = 'cellular2D', output = 'F1' } = options;
   checkChoice(variant, variants, 'variant');
   checkChoice(output, outputs, 'output');
+  const { returns } = variants[variant];
+  if (!results[returns].outputs.includes(output)) {
+    throw new CellularError(`output "${output}" cannot show ${variant} (it returns ${returns}); use one of ${results[returns].outputs.join(', ')}`);
+  }
 
   const program = createProgramFromSources(gl, renderProgramSources(variant, output));
   const vertexArray = gl.createVertexArray();

@@ -1,7 +1,7 @@
 // Evaluates a cellular function on the GPU at points given as floats, bit for bit the same
 // inputs the CPU reference gets: the way to compare the two, or to sample the noise anywhere.
 import { CellularError, checkChoice, checkKeys, checkNumber, checkWebGL2 } from '../checks.js';
-import { variants } from '../variants.js';
+import { variants, results } from '../variants.js';
 import { createProgramFromSources } from './program.js';
 import { sampleProgramSources } from './sources.js';
 import { createFloatTarget } from './float-target.js';
@@ -12,7 +12,9 @@ const ROW = 1024;
  * @typedef {object} CellularSampler
  * @property {import('../variants.js').CellularVariant} variant
  * @property {(points: Float32Array, options?: { jitter?: number }) => Float32Array} sample
- *   points as x, y (2D) or x, y, z (3D) triples; returns F1, F2 per point
+ *   points as x, y (2D) or x, y, z (3D) triples; returns, per point, the floats of the
+ *   function's result in the order of `floats` (F1, F2 for the plain functions)
+ * @property {readonly string[]} floats the names of the floats returned per point
  * @property {() => void} dispose
  */
 
@@ -28,14 +30,22 @@ export function createCellularSampler(gl, options = {}) {
   const { variant = 'cellular2D' } = options;
   checkChoice(variant, variants, 'variant');
   const components = variants[variant].is3D ? 3 : 2;
+  const { floats } = results[variants[variant].returns];
+  const stride = floats.length;
+  const parts = Math.ceil(stride / 4); // one draw writes four floats of each result
 
   const program = createProgramFromSources(gl, sampleProgramSources(variant));
   const vertexArray = gl.createVertexArray();
-  const locations = { points: gl.getUniformLocation(program, 'u_points'), jitter: gl.getUniformLocation(program, 'u_jitter') };
+  const locations = {
+    points: gl.getUniformLocation(program, 'u_points'),
+    jitter: gl.getUniformLocation(program, 'u_jitter'),
+    part: gl.getUniformLocation(program, 'u_part'),
+  };
   let disposed = false;
 
   return {
     variant,
+    floats,
     sample(points, sampleOptions = {}) {
       if (disposed) throw new CellularError(`sample() on the disposed sampler "${variant}"`);
       checkKeys(sampleOptions, ['jitter'], 'sample');
@@ -68,11 +78,16 @@ export function createCellularSampler(gl, options = {}) {
         gl.uniform1i(locations.points, 0);
         gl.uniform1f(locations.jitter, jitter);
         gl.bindVertexArray(vertexArray);
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
+        const result = new Float32Array(count * stride);
+        for (let part = 0; part < parts; part++) {
+          gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+          gl.uniform1i(locations.part, part);
+          gl.drawArrays(gl.TRIANGLES, 0, 3);
+          const pixels = target.read();
+          const used = Math.min(4, stride - 4 * part);
+          for (let n = 0; n < count; n++) result.set(pixels.subarray(n * 4, n * 4 + used), n * stride + 4 * part);
+        }
         gl.bindVertexArray(null);
-        const pixels = target.read();
-        const result = new Float32Array(count * 2);
-        for (let n = 0; n < count; n++) result.set(pixels.subarray(n * 4, n * 4 + 2), n * 2);
         return result;
       } finally {
         target?.dispose();

@@ -1,0 +1,67 @@
+// webgl-cellular: which cubes of cellular3D's 3x3x3 block hold the nearest and
+// second-nearest feature points, and where a given cube's feature point lies. Shared by
+// cellular3DCell, cellular3DEdge and cellular3DGrad.
+//
+// The squared distances come from cellular3D's own row helper, so the F1 and F2 found
+// here are cellular3D's, bit for bit. Cells are offsets from P's cube, in [-1, 1]^3 here.
+#include "cellular3D.glsl"
+#ifndef CELLULAR_NEAREST_3D_GLSL
+#define CELLULAR_NEAREST_3D_GLSL
+
+// The hash cellular3D gives the cube at offset c from the cube Pi = mod289(floor(P)).
+float cellular3DHash(vec3 Pi, vec3 c) {
+  return cellularPermute(cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y) + Pi.z + c.z);
+}
+
+// The feature point's offset from its cube centre, before jitter, for the hash h.
+vec3 cellular3DOffset(float h) {
+  return vec3(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
+              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0),
+              floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+}
+
+// P minus the feature point of the cube at offset c, with the operations of cellular3D.
+vec3 cellular3DDelta(vec3 Pi, vec3 Pc, vec3 c, float jitter) {
+  return Pc - c + jitter * cellular3DOffset(cellular3DHash(Pi, c));
+}
+
+// Folds the squared distance d of cube c's point into the nearest two: dist holds their
+// squared distances, c1 the nearest cube and c2 the second.
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, float d, vec3 c) {
+  if (d < dist.x) {
+    dist = vec2(d, dist.x);
+    c2 = c1;
+    c1 = c;
+  } else if (d < dist.y) {
+    dist.y = d;
+    c2 = c;
+  }
+}
+
+void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, vec3 row, float j, float k) {
+  cellularKeepNearest(dist, c1, c2, row.x, vec3(-1.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.y, vec3(0.0, j, k));
+  cellularKeepNearest(dist, c1, c2, row.z, vec3(1.0, j, k));
+}
+
+// F1^2 and F2^2 of cellular3D, and in c1, c2 the offsets of the cubes that give them.
+vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
+  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
+  vec3 hxyLevel = cellularPermute(hx + Pi.y);
+  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
+  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  c1 = vec3(0.0);
+  c2 = vec3(0.0);
+  for (int k = -1; k <= 1; k++) {
+    float z = float(k);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
+    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
+  }
+  return dist;
+}
+
+#endif

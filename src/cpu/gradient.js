@@ -1,0 +1,18 @@
+// cellular2DGrad and cellular3DGrad on the CPU: F1 and F2 with their analytic gradients,
+// (P - point) / F, rounded as glsl/cellular2DGrad.glsl and cellular3DGrad.glsl.
+import { f32 } from './float32.js';
+import { nearestCells, cellDelta } from './nearest-cells.js';
+
+const gradient = (delta, F) => delta.map((v) => (F > 0 ? f32(v / F) : 0));
+
+/** The gradient function of either dimension: p is [x, y] or [x, y, z]. */
+export function cellularGrad(p, jitter) {
+  jitter = f32(jitter);
+  const { dist, nearest, second, pi, pf } = nearestCells(p, jitter);
+  const F = dist.map((d) => f32(Math.sqrt(d)));
+  return {
+    F,
+    gradF1: gradient(cellDelta(pi, pf, nearest, jitter), F[0]),
+    gradF2: gradient(cellDelta(pi, pf, second, jitter), F[1]),
+  };
+}
