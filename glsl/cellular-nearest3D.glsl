@@ -55,12 +55,16 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
-  for (int k = -1; k <= 1; k++) {
-    float z = float(k);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
-  }
+  // The rows in cellular3D's order, z layer by z layer.
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter), -1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter), 0.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter), 1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter), -1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter), 0.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter), 1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter), -1.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter), 0.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter), 1.0, 1.0);
   return dist;
 }
 

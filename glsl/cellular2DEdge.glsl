@@ -7,13 +7,14 @@
 //
 // Returns the Euclidean distance from P to the nearest point of the border of the cell of
 // cellular2D's nearest feature point a: the minimum, over the other points b, of P's
-// distance to the perpendicular bisector of a and b. 0 on the border, at most about 0.9.
+// distance to the perpendicular bisector of a and b. 0 on the border, and below
+// 13 sqrt(2) / 14 = 1.31 (the farthest any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws borders of even width.
 // Cost: the 9 points of cellular2D, then 24 bisectors around a's cell: about 4x cellular2D.
-// Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a; every
-// neighbour lies within 2 cells of a's cell in each axis (checked exhaustively over the
-// 289x289 period at several jitters, see test/edge.test.js), so the 5x5 block is exact.
+// Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a, and the
+// 5x5 block around a's cell holds every neighbour: proven for jitter below 0.76, and
+// checked over the whole 289x289 period at jitters 0.8 and 1 (test/edge.test.js).
 #include "cellular-nearest2D.glsl"
 #ifndef CELLULAR_2D_EDGE_GLSL
 #define CELLULAR_2D_EDGE_GLSL

@@ -7,14 +7,15 @@
 //
 // Returns the Euclidean distance from P to the nearest point of the border of the cell of
 // cellular3D's nearest feature point a: the minimum, over the other points b, of P's
-// distance to the bisecting plane of a and b. 0 on the border.
+// distance to the bisecting plane of a and b. 0 on the border, below 1.6 (the farthest
+// any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws walls of even thickness.
 // Cost: the 27 points of cellular3D, then 124 bisectors around a's cube: the costliest
 // function here, about 5x cellular3D.
-// Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a, and every
-// neighbour found lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
-// it (see test/edge.test.js for what was checked).
+// Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a. Every such
+// neighbour seen lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
+// it; this is sampled (random points against a 7x7x7 brute force), not proven.
 #include "cellular-nearest3D.glsl"
 #ifndef CELLULAR_3D_EDGE_GLSL
 #define CELLULAR_3D_EDGE_GLSL

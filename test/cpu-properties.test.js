@@ -7,7 +7,10 @@ import { random, randomPoints } from './random.js';
 const is3D = (variant) => variants[variant].is3D;
 const evaluate = (variant, p, jitter) => (is3D(variant) ? cpu[variant](p[0], p[1], p[2], jitter) : cpu[variant](p[0], p[1], jitter));
 
-describe.each(Object.keys(variants))('%s', (variant) => {
+// The functions that return vec2(F1, F2); the richer ones have their own tests.
+const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
+
+describe.each(distanceVariants)('%s', (variant) => {
   const components = is3D(variant) ? 3 : 2;
   const points = randomPoints(11, 20000, components, 0, 300);
   const point = (n) => points.subarray(n * components, (n + 1) * components);

@@ -3,7 +3,7 @@ import { describe, expect, test } from 'vitest';
 import * as glsl from '../src/generated/glsl.js';
 import { createProgramFromSources } from '../src/webgl/program.js';
 import { vertexSource } from '../src/webgl/sources.js';
-import { variants } from '../src/variants.js';
+import { variants, outputs, results } from '../src/variants.js';
 import { generatedModule } from '../scripts/build-glsl.js';
 import { readFileSync } from 'node:fs';
 import { webgl1, webgl2 } from './gl.js';
@@ -45,12 +45,16 @@ describe.each(names)('%s', (name) => {
 
 test('every snippet pasted twice into one WebGL2 shader compiles and links', () => {
   const gl = webgl2();
-  const calls = Object.entries(variants).map(([name, { is3D }]) => `  sum += ${name}(${is3D ? 'vec3(p, 0.5)' : 'p'}).x;`);
+  // Each result reaches a float through the first output mapping its type has.
+  const calls = Object.entries(variants).map(
+    ([name, { is3D, returns }]) => `  sum += ${outputs[results[returns].outputs[0]]}(${name}(${is3D ? 'vec3(p, 0.5)' : 'p'}));`,
+  );
   const fragment = [
     '#version 300 es',
     'precision highp float;',
     ...names.map((name) => snippets[name]),
     ...names.map((name) => snippets[name]),
+    programTemplates['outputs.glsl'],
     'out vec4 color;',
     'void main() {',
     '  vec2 p = gl_FragCoord.xy * 0.1;',

@@ -13,7 +13,10 @@ const HALF_WIDTH = 8; // cells on each side of the centre
 const samplers = {};
 afterAll(() => Object.values(samplers).forEach((s) => s.dispose()));
 
-describe.each(Object.keys(variants))('%s on the GPU matches the CPU reference', (variant) => {
+// The functions that return vec2(F1, F2); the richer ones have their own tests.
+const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
+
+describe.each(distanceVariants)('%s on the GPU matches the CPU reference', (variant) => {
   const { is3D, defaultJitter } = variants[variant];
   const components = is3D ? 3 : 2;
   const jitters = [...new Set([0, 0.5, defaultJitter, 1])];

@@ -4,37 +4,41 @@
 import { f32 } from './float32.js';
 import { nearestCells, cellDelta } from './nearest-cells.js';
 
-const dot = (u, v) => u.reduce((sum, x, axis) => f32(sum + f32(x * v[axis])), 0);
-
 /** P's distance to the bisector of a and b, given as P minus each point. */
 function bisectorDistance(a, b) {
-  const ab = b.map((v, axis) => f32(v - a[axis]));
-  const length = f32(Math.sqrt(dot(ab, ab)));
-  const mid = a.map((v, axis) => f32(0.5 * f32(v + b[axis])));
-  return dot(
-    mid,
-    ab.map((v) => f32(v / length)),
-  );
+  let lengthSquared = 0;
+  for (let axis = 0; axis < a.length; axis++) lengthSquared = f32(lengthSquared + f32(f32(b[axis] - a[axis]) ** 2));
+  const length = f32(Math.sqrt(lengthSquared));
+  let distance = 0;
+  for (let axis = 0; axis < a.length; axis++) {
+    const mid = f32(0.5 * f32(a[axis] + b[axis]));
+    distance = f32(distance + f32(mid * f32(f32(b[axis] - a[axis]) / length)));
+  }
+  return distance;
 }
 
-/** Every offset in [-2, 2]^d but the origin: the cells around the nearest point's cell. */
-function* around(dimensions) {
-  const count = 5 ** dimensions;
-  for (let n = 0; n < count; n++) {
+/** Every offset in [-2, 2]^d but the origin, in the GLSL's loop order (x outermost). */
+function around(dimensions) {
+  const offsets = [];
+  for (let n = 0; n < 5 ** dimensions; n++) {
     const c = Array.from({ length: dimensions }, (_, axis) => (Math.floor(n / 5 ** (dimensions - 1 - axis)) % 5) - 2);
-    if (c.some((v) => v !== 0)) yield c;
+    if (c.some((v) => v !== 0)) offsets.push(c);
   }
+  return offsets;
 }
+
+const AROUND = { 2: around(2), 3: around(3) };
 
 /** The edge function of either dimension: p is [x, y] or [x, y, z]. */
 export function cellularEdge(p, jitter) {
   jitter = f32(jitter);
   const { nearest, pi, pf } = nearestCells(p, jitter);
   const a = cellDelta(pi, pf, nearest, jitter);
+  const cell = nearest.slice();
   let edge = Infinity;
-  for (const c of around(p.length)) {
-    const b = cellDelta(pi, pf, c.map((v, axis) => v + nearest[axis]), jitter);
-    edge = Math.min(edge, bisectorDistance(a, b));
+  for (const c of AROUND[p.length]) {
+    for (let axis = 0; axis < c.length; axis++) cell[axis] = nearest[axis] + c[axis];
+    edge = Math.min(edge, bisectorDistance(a, cellDelta(pi, pf, cell, jitter)));
   }
   return edge;
 }

@@ -25,7 +25,7 @@ export function cellHash(pi, c) {
 export function cellOffset(h, dimensions) {
   if (dimensions === 2) centredOffset2D(h, offset);
   else offset3D(h, offset);
-  return Array.from(offset.subarray(0, dimensions));
+  return dimensions === 2 ? [offset[0], offset[1]] : [offset[0], offset[1], offset[2]];
 }
 
 /**
@@ -35,7 +35,8 @@ export function cellOffset(h, dimensions) {
 export function cellDelta(pi, pf, c, jitter) {
   const o = cellOffset(cellHash(pi, c), pi.length);
   const anchor = pi.length === 2 ? 0.5 : 0;
-  return pf.map((v, axis) => f32(f32(v - (c[axis] + anchor)) + f32(jitter * o[axis])));
+  for (let axis = 0; axis < o.length; axis++) o[axis] = f32(f32(pf[axis] - (c[axis] + anchor)) + f32(jitter * o[axis]));
+  return o;
 }
 
 const squaredLength = (d) => d.reduce((sum, v) => f32(sum + f32(v * v)), 0);

@@ -324,13 +324,14 @@ export const cellular2DEdge = /* glsl */ `// webgl-cellular: cellular2DEdge, the
 //
 // Returns the Euclidean distance from P to the nearest point of the border of the cell of
 // cellular2D's nearest feature point a: the minimum, over the other points b, of P's
-// distance to the perpendicular bisector of a and b. 0 on the border, at most about 0.9.
+// distance to the perpendicular bisector of a and b. 0 on the border, and below
+// 13 sqrt(2) / 14 = 1.31 (the farthest any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws borders of even width.
 // Cost: the 9 points of cellular2D, then 24 bisectors around a's cell: about 4x cellular2D.
-// Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a; every
-// neighbour lies within 2 cells of a's cell in each axis (checked exhaustively over the
-// 289x289 period at several jitters, see test/edge.test.js), so the 5x5 block is exact.
+// Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a, and the
+// 5x5 block around a's cell holds every neighbour: proven for jitter below 0.76, and
+// checked over the whole 289x289 period at jitters 0.8 and 1 (test/edge.test.js).
 // webgl-cellular: which cells of cellular2D's 3x3 block hold the nearest and second-nearest
 // feature points, and where a given cell's feature point lies. Shared by cellular2DCell,
 // cellular2DEdge and cellular2DGrad.
@@ -1231,12 +1232,16 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
-  for (int k = -1; k <= 1; k++) {
-    float z = float(k);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
-  }
+  // The rows in cellular3D's order, z layer by z layer.
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter), -1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter), 0.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter), 1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter), -1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter), 0.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter), 1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter), -1.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter), 0.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter), 1.0, 1.0);
   return dist;
 }
 
@@ -1281,14 +1286,15 @@ export const cellular3DEdge = /* glsl */ `// webgl-cellular: cellular3DEdge, the
 //
 // Returns the Euclidean distance from P to the nearest point of the border of the cell of
 // cellular3D's nearest feature point a: the minimum, over the other points b, of P's
-// distance to the bisecting plane of a and b. 0 on the border.
+// distance to the bisecting plane of a and b. 0 on the border, below 1.6 (the farthest
+// any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws walls of even thickness.
 // Cost: the 27 points of cellular3D, then 124 bisectors around a's cube: the costliest
 // function here, about 5x cellular3D.
-// Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a, and every
-// neighbour found lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
-// it (see test/edge.test.js for what was checked).
+// Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a. Every such
+// neighbour seen lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
+// it; this is sampled (random points against a 7x7x7 brute force), not proven.
 // webgl-cellular: which cubes of cellular3D's 3x3x3 block hold the nearest and
 // second-nearest feature points, and where a given cube's feature point lies. Shared by
 // cellular3DCell, cellular3DEdge and cellular3DGrad.
@@ -1459,12 +1465,16 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
-  for (int k = -1; k <= 1; k++) {
-    float z = float(k);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
-  }
+  // The rows in cellular3D's order, z layer by z layer.
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter), -1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter), 0.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter), 1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter), -1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter), 0.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter), 1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter), -1.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter), 0.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter), 1.0, 1.0);
   return dist;
 }
 
@@ -1684,12 +1694,16 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
-  for (int k = -1; k <= 1; k++) {
-    float z = float(k);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, z, jitter), -1.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, z, jitter), 0.0, z);
-    cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, z, jitter), 1.0, z);
-  }
+  // The rows in cellular3D's order, z layer by z layer.
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter), -1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter), 0.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter), 1.0, -1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter), -1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter), 0.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter), 1.0, 0.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter), -1.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter), 0.0, 1.0);
+  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter), 1.0, 1.0);
   return dist;
 }
 
