@@ -11,8 +11,8 @@
 // any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws walls of even thickness.
-// Cost: the 27 points of cellular3D, then 124 bisectors around a's cube: the costliest
-// function here, about 5x cellular3D.
+// Cost: cellular3D's 27 points, then 124 more points and bisectors around a's cube, each
+// with its own hash and a normalize: by far the costliest function here.
 // Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a. Every such
 // neighbour seen lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
 // it; this is sampled (random points against a 7x7x7 brute force), not proven.

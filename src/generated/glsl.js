@@ -328,7 +328,8 @@ export const cellular2DEdge = /* glsl */ `// webgl-cellular: cellular2DEdge, the
 // 13 sqrt(2) / 14 = 1.31 (the farthest any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws borders of even width.
-// Cost: the 9 points of cellular2D, then 24 bisectors around a's cell: about 4x cellular2D.
+// Cost: cellular2D's 9 points, then 24 more points and bisectors around a's cell, each
+// with its own hash and a normalize: several times cellular2D (the bench measures it).
 // Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a, and the
 // 5x5 block around a's cell holds every neighbour: proven for jitter below 0.76, and
 // checked over the whole 289x289 period at jitters 0.8 and 1 (test/edge.test.js).
@@ -1290,8 +1291,8 @@ export const cellular3DEdge = /* glsl */ `// webgl-cellular: cellular3DEdge, the
 // any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws walls of even thickness.
-// Cost: the 27 points of cellular3D, then 124 bisectors around a's cube: the costliest
-// function here, about 5x cellular3D.
+// Cost: cellular3D's 27 points, then 124 more points and bisectors around a's cube, each
+// with its own hash and a normalize: by far the costliest function here.
 // Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a. Every such
 // neighbour seen lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
 // it; this is sampled (random points against a 7x7x7 brute force), not proven.
