@@ -119,8 +119,8 @@ export const cellular2DCell = /* glsl */ `// webgl-cellular: cellular2DCell, cel
 //   nearest  the nearest feature point, in P's coordinates
 //   second   the second-nearest feature point, in P's coordinates
 //   value    x: a value in [0, 1) fixed per cell of the nearest point, y: of the second;
-//            one of 289 levels, from a further hash of the cell's hash (uncorrelated with
-//            the point's position in its cell). Colour cells flat, or index per-cell data.
+//            one of 289 levels, permute(h) / 289 for the cell's hash h (the hash its
+//            point's offset also comes from). Colour cells flat, or index per-cell data.
 // Cost: cellular2D plus a scalar pass that keeps two cell indices, and two more hashes.
 // Precision: the positions are floor(P) + a small offset, rounded once: exact to the
 // float32 spacing at |P| (1/128 near 1e5).
@@ -1058,8 +1058,8 @@ export const cellular3DCell = /* glsl */ `// webgl-cellular: cellular3DCell, cel
 //   nearest  the nearest feature point, in P's coordinates
 //   second   the second-nearest feature point, in P's coordinates
 //   value    x: a value in [0, 1) fixed per cube of the nearest point, y: of the second;
-//            one of 289 levels, from a further hash of the cube's hash (uncorrelated with
-//            the point's position in its cube). Colour cells flat, or index per-cell data.
+//            one of 289 levels, permute(h) / 289 for the cube's hash h (the hash its
+//            point's offset also comes from). Colour cells flat, or index per-cell data.
 // Cost: cellular3D plus a scalar pass that keeps two cube indices, and two more hashes.
 // Precision: the positions are floor(P) + a small offset, rounded once: exact to the
 // float32 spacing at |P| (1/128 near 1e5).
