@@ -47,7 +47,7 @@ vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 12.5)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 8)
   cells = vec4(0.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);

@@ -52,7 +52,7 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
   vec3 hxyLevel = cellularPermute(hx + Pi.y);
   vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 12)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
   // The rows in cellular3D's order, z layer by z layer.

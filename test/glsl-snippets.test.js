@@ -28,6 +28,9 @@ describe.each(names)('%s', (name) => {
     for (const [, fn] of source.matchAll(/^\s*(?:float|vec[234]|void|int|ivec[234]|uint|uvec[234]|mat[234])\s+(\w+)\s*\(/gm)) {
       expect(fn).toMatch(/^cellular/);
     }
+    // Struct types, and functions that return one of them.
+    for (const [, type] of source.matchAll(/^\s*struct\s+(\w+)/gm)) expect(type).toMatch(/^cellular/);
+    for (const [, fn] of source.matchAll(/^\s*cellular\w+\s+(\w+)\s*\(/gm)) expect(fn).toMatch(/^cellular/);
   });
 
   test('compiles as GLSL ES 1.00 in a WebGL1 context', () => {

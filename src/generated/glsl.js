@@ -276,7 +276,7 @@ vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 12.5)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 8)
   cells = vec4(0.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);
@@ -485,7 +485,7 @@ vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 12.5)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 8)
   cells = vec4(0.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);
@@ -688,7 +688,7 @@ vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 12.5)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 8)
   cells = vec4(0.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
   cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);
@@ -1230,7 +1230,7 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
   vec3 hxyLevel = cellularPermute(hx + Pi.y);
   vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 12)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
   // The rows in cellular3D's order, z layer by z layer.
@@ -1463,7 +1463,7 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
   vec3 hxyLevel = cellularPermute(hx + Pi.y);
   vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 12)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
   // The rows in cellular3D's order, z layer by z layer.
@@ -1692,7 +1692,7 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
   vec3 hxyLevel = cellularPermute(hx + Pi.y);
   vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
-  vec2 dist = vec2(100.0); // above any squared distance in the block (at most 11.2)
+  vec2 dist = vec2(100.0); // above any squared distance in the block (under 12)
   c1 = vec3(0.0);
   c2 = vec3(0.0);
   // The rows in cellular3D's order, z layer by z layer.
