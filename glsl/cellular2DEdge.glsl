@@ -11,28 +11,42 @@
 // 13 sqrt(2) / 14 = 1.31 (the farthest any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws borders of even width.
-// Cost: cellular2D's 9 points, then 24 more points and bisectors around a's cell, each
-// with its own hash and a normalize: several times cellular2D (the bench measures it).
-// Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a, and the
-// 5x5 block around a's cell holds every neighbour: proven for jitter below 0.76, and
-// checked over the whole 289x289 period at jitters 0.8 and 1 (test/edge.test.js).
+// Exact for every P: b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
+// cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the
+// 5x5 cells around P hold the answer. Otherwise (rare: test/edge.test.js prints how near
+// its points come) the ring 3 cells away is searched too; 4 away never counts.
+// Cost: cellular2D's 9 points, then 24 more points and bisectors, each with its own hash
+// and a normalize: several times cellular2D.
 #include "cellular-nearest2D.glsl"
 #ifndef CELLULAR_2D_EDGE_GLSL
 #define CELLULAR_2D_EDGE_GLSL
 
+// Lowers edge to P's distance to the bisector of a and the point of cell c, where a and the
+// result of cellular2DDelta are P minus each point: dot(midpoint - P, unit vector a to b).
+void cellular2DEdgeFold(inout float edge, vec2 a, vec2 Pi, vec2 Pf, vec2 c, float jitter) {
+  vec2 b = cellular2DDelta(Pi, Pf, c, jitter);
+  edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+}
+
 float cellular2DEdge(vec2 P, float jitter) {
   vec4 cells;
-  cellular2DNearestCells(P, jitter, cells);
+  float F1 = sqrt(cellular2DNearestCells(P, jitter, cells).x);
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec2 a = cellular2DDelta(Pi, Pf, cells.xy, jitter);
-  float edge = 100.0; // above any distance to a bisector in the block
+  float edge = 100.0; // above any distance to a bisector
   for (int i = -2; i <= 2; i++) {
     for (int j = -2; j <= 2; j++) {
-      if (i == 0 && j == 0) continue;
-      vec2 b = cellular2DDelta(Pi, Pf, cells.xy + vec2(float(i), float(j)), jitter);
-      // With a and b as P minus each point: dot(midpoint - P, unit vector from a to b).
-      edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+      vec2 c = vec2(float(i), float(j));
+      if (c != cells.xy) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+    }
+  }
+  if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter) {
+    for (int i = -3; i <= 3; i++) {
+      for (int j = -3; j <= 3; j++) {
+        vec2 c = vec2(float(i), float(j));
+        if (max(abs(c.x), abs(c.y)) == 3.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+      }
     }
   }
   return edge;

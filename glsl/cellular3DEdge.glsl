@@ -11,30 +11,46 @@
 // any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws walls of even thickness.
-// Cost: cellular3D's 27 points, then 124 more points and bisectors around a's cube, each
-// with its own hash and a normalize: by far the costliest function here.
-// Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a. Every such
-// neighbour seen lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
-// it; this is sampled (random points against a 7x7x7 brute force), not proven.
+// Exact for every P: b's plane is at least (|b - P| - F1) / 2 from P, and a point 3 cubes
+// away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the 5x5x5
+// cubes around P hold the answer. Otherwise (rare: test/edge.test.js prints how near its
+// points come) the shell 3 cubes away is searched too; 4 away never counts.
+// Cost: cellular3D's 27 points, then 124 more points and planes, each with its own hash
+// and a normalize: by far the costliest function here.
 #include "cellular-nearest3D.glsl"
 #ifndef CELLULAR_3D_EDGE_GLSL
 #define CELLULAR_3D_EDGE_GLSL
 
+// Lowers edge to P's distance to the bisecting plane of a and the point of cube c, where a
+// and the result of cellular3DDelta are P minus each point.
+void cellular3DEdgeFold(inout float edge, vec3 a, vec3 Pi, vec3 Pc, vec3 c, float jitter) {
+  vec3 b = cellular3DDelta(Pi, Pc, c, jitter);
+  edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+}
+
 float cellular3DEdge(vec3 P, float jitter) {
   vec3 c1;
   vec3 c2;
-  cellular3DNearestCells(P, jitter, c1, c2);
+  float F1 = sqrt(cellular3DNearestCells(P, jitter, c1, c2).x);
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
   vec3 a = cellular3DDelta(Pi, Pc, c1, jitter);
-  float edge = 100.0; // above any distance to a bisector in the block
+  float edge = 100.0; // above any distance to a bisector
   for (int i = -2; i <= 2; i++) {
     for (int j = -2; j <= 2; j++) {
       for (int k = -2; k <= 2; k++) {
-        if (i == 0 && j == 0 && k == 0) continue;
-        vec3 b = cellular3DDelta(Pi, Pc, c1 + vec3(float(i), float(j), float(k)), jitter);
-        // With a and b as P minus each point: dot(midpoint - P, unit vector from a to b).
-        edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+        vec3 c = vec3(float(i), float(j), float(k));
+        if (c != c1) cellular3DEdgeFold(edge, a, Pi, Pc, c, jitter);
+      }
+    }
+  }
+  if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter) {
+    for (int i = -3; i <= 3; i++) {
+      for (int j = -3; j <= 3; j++) {
+        for (int k = -3; k <= 3; k++) {
+          vec3 c = vec3(float(i), float(j), float(k));
+          if (max(abs(c.x), max(abs(c.y), abs(c.z))) == 3.0) cellular3DEdgeFold(edge, a, Pi, Pc, c, jitter);
+        }
       }
     }
   }

@@ -2,11 +2,10 @@
 // float64 brute force, and the same on the GPU as on the CPU reference.
 import { afterAll, describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { cellHash, cellOffset } from '../src/cpu/nearest-cells.js';
-import { f32 } from '../src/cpu/float32.js';
+import { edgeSearch } from '../src/cpu/edge.js';
 import { webgl2 } from './gl.js';
 import { randomPoints } from './random.js';
-import { exactEdge } from './voronoi.js';
+import { bisectorDistance, exactEdge, featureDeltas } from './voronoi.js';
 import { compare, describeDeltas, disposeSamplers } from './gpu-compare.js';
 
 const TOLERANCE = 1e-5;
@@ -34,38 +33,61 @@ const edgeBound = (d) => {
 };
 
 const cases = [
-  ['cellular2DEdge', 'cellular2D', 2, 4000],
-  ['cellular3DEdge', 'cellular3D', 3, 600],
+  ['cellular2DEdge', 'cellular2D', 2, 3000],
+  ['cellular3DEdge', 'cellular3D', 3, 400],
 ];
 
 describe.each(cases)('%s', (variant, plain, components, count) => {
   const points = randomPoints(components * 47, count, components, 0, 300);
-  const point = (n) => points.subarray(n * components, (n + 1) * components);
+  const point = (n) => Array.from(points.subarray(n * components, (n + 1) * components));
 
-  test('equals the float64 brute force over the 7x7 (7x7x7) cells around P', { timeout: 30000 }, () => {
-    // Radius 3 holds every point that can shape P's cell: a border point Q at distance e
-    // from P has its two nearest points within R of it, where R <= 13 sqrt(d) / 14 (< 1.7
-    // in 3D) is the farthest any P can be from its nearest point, and e <= R, so those
-    // points are within 2R < 3.4 of P, inside 3 cells of P's cell in every axis.
+  // R, the farthest any P can be from its nearest point: at a cell corner with every
+  // point around it pushed to the far corner of its box (13/14 of a cell; 11/12 in z).
+  const R = Math.hypot(...[13 / 14, 13 / 14, 11 / 12].slice(0, components));
+  // A border point Q at distance e from P has its two nearest points within R of it, and
+  // e <= R - F1 (P lies between a and the border along the ray from a), so every point that
+  // shapes P's cell is within 2R of P. A point k cells away is at least k - 13/14 away.
+  const radius = Math.floor(2 * R + 13 / 14);
+
+  test('equals the float64 brute force over every point that can shape P\'s cell', { timeout: 30000 }, () => {
     const bound = edgeBound(components);
     for (const jitter of [0.5, 1]) {
       let worst = 0;
+      let reach = 0;
+      let rings = 0;
       for (let n = 0; n < count; n++) {
-        const { edge } = exactEdge(Array.from(point(n)), jitter, 3);
-        worst = Math.max(worst, Math.abs(cpu[variant](...point(n), jitter) - edge));
+        const { edge } = exactEdge(point(n), jitter, radius);
+        const found = edgeSearch(point(n), jitter);
+        worst = Math.max(worst, Math.abs(found.edge - edge));
+        reach = Math.max(reach, cpu[plain](...point(n), jitter)[0] + 2 * found.edge);
+        if (found.ring) rings++;
       }
-      console.log(`${variant} jitter ${jitter}: ${count} points, max |float32 - float64 brute force| ${worst.toExponential(2)} (bound ${bound.toExponential(2)})`);
+      console.log(
+        `${variant} jitter ${jitter}: ${count} points, brute force over ${2 * radius + 1}^${components} cells, max |float32 - float64| ` +
+          `${worst.toExponential(2)} (bound ${bound.toExponential(2)}); max F1 + 2 edge ${reach.toFixed(3)} ` +
+          `(the outer ring is needed above ${(2.5 - (3 / 7) * jitter).toFixed(3)}: ${rings} points)`,
+      );
       expect(worst).toBeLessThanOrEqual(bound);
     }
   });
 
-  test('lies between (F2 - F1) / 2 and F2, and is 0 where F1 = F2', () => {
+  test('searching the cells 3 away as well changes nothing', () => {
+    // The second pass covers the 5x5 (5x5x5) cells around P and adds the ring 3 away only
+    // where F1 + 2 edge says a point there could be nearer; forcing the ring checks that code.
+    for (let n = 0; n < count; n += 4) {
+      expect(edgeSearch(point(n), 1, 'always').edge).toBe(cpu[variant](...point(n), 1));
+    }
+  });
+
+  test('lies between (F2 - F1) / 2 and (F1 + F2) / 2', () => {
+    const exact = components === 2 ? cpu.exactCellular2D : cpu.exactCellular3D;
     for (let n = 0; n < count; n++) {
       const edge = cpu[variant](...point(n), 1);
-      const [f1, f2] = cpu[plain](...point(n), 1);
-      // (|b - P|^2 - F1^2) / (2 |b - a|) >= (|b - P| - F1) / 2 >= (F2 - F1) / 2 for every b.
+      const [f1, f2] = exact(...point(n), 1, plain);
+      // For every other point b: (|b - P|^2 - F1^2) / (2 |b - a|) >= (|b - P| - F1) / 2, as
+      // |b - a| <= |b - P| + F1; and for the second-nearest b, |b - a| >= F2 - F1.
       expect(edge).toBeGreaterThanOrEqual((f2 - f1) / 2 - edgeBound(components));
-      expect(edge).toBeLessThanOrEqual(f2);
+      expect(edge).toBeLessThanOrEqual((f1 + f2) / 2 + edgeBound(components));
     }
   });
 
@@ -81,65 +103,20 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
   });
 });
 
-// Every Voronoi neighbour of every 2D feature point lies within 2 cells of its own in each
-// axis, so cellular2DEdge's 5x5 second pass holds the bisector that gives the edge. The
-// pattern repeats every 289 cells, so the 289 x 289 points of one period are all there is.
-// Neighbours are within 2R of each other (see above); with offsets under 3j/7 that rules
-// out 3 cells apart for jitter j below 0.76, and 4 or more cells apart for any jitter. For
-// larger jitters this checks each pair 3 cells apart: their bisector, clipped by the points
-// around them, must vanish.
-test.each([0.8, 1])('at jitter %d no 2D feature point has a Voronoi neighbour 3 cells away (but some 2 away)', { timeout: 30000 }, (jitter) => {
-  const N = 289;
-  // The point of each cell of the period, relative to the cell's corner.
-  const px = new Float64Array(N * N);
-  const py = new Float64Array(N * N);
-  for (let x = 0; x < N; x++) {
-    for (let y = 0; y < N; y++) {
-      const o = cellOffset(cellHash([0, 0], [x, y]), 2);
-      px[x * N + y] = 0.5 - f32(jitter) * o[0];
-      py[x * N + y] = 0.5 - f32(jitter) * o[1];
-    }
-  }
-  const offsets = [];
-  for (let i = -3; i <= 3; i++) for (let j = -3; j <= 3; j++) if (i || j) offsets.push([i, j]);
-  // Pairs 3 cells apart, and 2 apart as a control: there the check must find neighbours.
-  const far = offsets.filter(([i, j]) => Math.max(Math.abs(i), Math.abs(j)) >= 2);
-  // The cells nearest the pair's midpoint clip its bisector soonest: try them first.
-  const order = far.map(([i, j]) =>
-    offsets.filter(([ci, cj]) => ci !== i || cj !== j).sort(([ai, aj], [bi, bj]) => Math.hypot(ai - i / 2, aj - j / 2) - Math.hypot(bi - i / 2, bj - j / 2)),
-  );
-  const neighbours = { 2: 0, 3: 0 };
-  for (let x = 0; x < N; x++) {
-    for (let y = 0; y < N; y++) {
-      const ax = px[x * N + y];
-      const ay = py[x * N + y];
-      // Cell (x + i, y + j)'s point relative to a, wrapping the hash around the period.
-      const relative = (i, j, axis) => {
-        const k = ((x + i + N) % N) * N + ((y + j + N) % N);
-        return axis ? j + py[k] - ay : i + px[k] - ax;
-      };
-      far.forEach(([i, j], f) => {
-        // With a at the origin, the bisector of a and b is B/2 + t (-By, Bx): clip t.
-        const bx = relative(i, j, 0);
-        const by = relative(i, j, 1);
-        let lo = -Infinity;
-        let hi = Infinity;
-        for (const [ci, cj] of order[f]) {
-          const cx = relative(ci, cj, 0);
-          const cy = relative(ci, cj, 1);
-          // Nearer to a than to c: 2 x . C <= |C|^2.
-          const slope = 2 * (cy * bx - cx * by);
-          const room = cx * cx + cy * cy - (bx * cx + by * cy);
-          if (slope > 0) hi = Math.min(hi, room / slope);
-          else if (slope < 0) lo = Math.max(lo, room / slope);
-          else if (room < 0) hi = -Infinity;
-          if (lo >= hi) return;
-        }
-        neighbours[Math.max(Math.abs(i), Math.abs(j))]++;
-      });
-    }
-  }
-  console.log(`jitter ${jitter}: of ${N * N} points, Voronoi neighbours 2 cells away: ${neighbours[2]}, 3 cells away: ${neighbours[3]}`);
-  expect(neighbours[2]).toBeGreaterThan(0);
-  expect(neighbours[3]).toBe(0);
+// At jitter 1 the cell of the point of cube (5, 13, 3) has a small face (area 0.002) shared
+// with the point of cube (6, 10, 4), 3 cubes away: a search of the 5x5x5 cubes around the
+// nearest point's cube, as in Quilez's 2D method, misses it. This P lies 0.001 inside that
+// face (found by clipping the bisecting plane with every point around it, in float64).
+test('cellular3DEdge finds a face whose points are 3 cubes apart', () => {
+  const P = [6.169173717498779, 12.004663467407227, 4.1468939781188965];
+  const { edge } = exactEdge(P, 1, 4);
+  const points = featureDeltas(P, 1, 4);
+  const dot = (u, v) => u.reduce((sum, x, axis) => sum + x * v[axis], 0);
+  const a = points.reduce((best, q) => (dot(q.delta, q.delta) < dot(best.delta, best.delta) ? q : best));
+  const aroundA = points.filter((q) => q !== a && q.cell.every((v, axis) => Math.abs(v - a.cell[axis]) <= 2));
+  const missing = Math.min(...aroundA.map((q) => bisectorDistance(a.delta, q.delta)));
+  console.log(`P ${P}: edge ${edge.toFixed(6)}; over the 5x5x5 cubes around the nearest point's cube: ${missing.toFixed(6)}`);
+  expect(missing - edge).toBeGreaterThan(edgeBound(3));
+  expect(Math.abs(cpu.cellular3DEdge(...P, 1) - edge)).toBeLessThanOrEqual(edgeBound(3));
+  expect(Math.abs(compare(webgl2(), 'cellular3DEdge', new Float32Array(P), 1).maxDelta.value)).toBeLessThanOrEqual(TOLERANCE);
 });

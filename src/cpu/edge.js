@@ -1,7 +1,7 @@
 // cellular2DEdge and cellular3DEdge on the CPU: the distance from P to the border of its
 // Voronoi cell, with the two passes and the rounding of glsl/cellular2DEdge.glsl and
 // cellular3DEdge.glsl (normalize as v / length(v); GPUs may round it differently by an ulp).
-import { f32 } from './float32.js';
+import { f32, THREE_SEVENTHS } from './float32.js';
 import { nearestCells, cellDelta } from './nearest-cells.js';
 
 /** P's distance to the bisector of a and b, given as P minus each point. */
@@ -17,28 +17,40 @@ function bisectorDistance(a, b) {
   return distance;
 }
 
-/** Every offset in [-2, 2]^d but the origin, in the GLSL's loop order (x outermost). */
-function around(dimensions) {
+/** The offsets whose largest coordinate is `from` to `to` in size, in the GLSL's loop order. */
+function shell(dimensions, from, to) {
+  const side = 2 * to + 1;
   const offsets = [];
-  for (let n = 0; n < 5 ** dimensions; n++) {
-    const c = Array.from({ length: dimensions }, (_, axis) => (Math.floor(n / 5 ** (dimensions - 1 - axis)) % 5) - 2);
-    if (c.some((v) => v !== 0)) offsets.push(c);
+  for (let n = 0; n < side ** dimensions; n++) {
+    const c = Array.from({ length: dimensions }, (_, axis) => (Math.floor(n / side ** (dimensions - 1 - axis)) % side) - to);
+    if (Math.max(...c.map(Math.abs)) >= from) offsets.push(c);
   }
   return offsets;
 }
 
-const AROUND = { 2: around(2), 3: around(3) };
+const BLOCK = { 2: shell(2, 0, 2), 3: shell(3, 0, 2) };
+const RING = { 2: shell(2, 3, 3), 3: shell(3, 3, 3) };
+
+/**
+ * The edge function of either dimension: p is [x, y] or [x, y, z]. `ring` 'always' searches
+ * the cells 3 away whether or not the bound asks for them (for tests).
+ * @returns {{ edge: number, ring: boolean }} the distance, and whether the ring was searched
+ */
+export function edgeSearch(p, jitter, ring = 'when needed') {
+  jitter = f32(jitter);
+  const { dist, nearest, pi, pf } = nearestCells(p, jitter);
+  const F1 = f32(Math.sqrt(dist[0]));
+  const a = cellDelta(pi, pf, nearest, jitter);
+  let edge = 100;
+  for (const c of BLOCK[p.length]) {
+    if (c.some((v, axis) => v !== nearest[axis])) edge = Math.min(edge, bisectorDistance(a, cellDelta(pi, pf, c, jitter)));
+  }
+  const needed = f32(F1 + f32(2 * edge)) > f32(2.5 - f32(THREE_SEVENTHS * jitter));
+  if (needed || ring === 'always') {
+    for (const c of RING[p.length]) edge = Math.min(edge, bisectorDistance(a, cellDelta(pi, pf, c, jitter)));
+  }
+  return { edge, ring: needed };
+}
 
 /** The edge function of either dimension: p is [x, y] or [x, y, z]. */
-export function cellularEdge(p, jitter) {
-  jitter = f32(jitter);
-  const { nearest, pi, pf } = nearestCells(p, jitter);
-  const a = cellDelta(pi, pf, nearest, jitter);
-  const cell = nearest.slice();
-  let edge = Infinity;
-  for (const c of AROUND[p.length]) {
-    for (let axis = 0; axis < c.length; axis++) cell[axis] = nearest[axis] + c[axis];
-    edge = Math.min(edge, bisectorDistance(a, cellDelta(pi, pf, cell, jitter)));
-  }
-  return edge;
-}
+export const cellularEdge = (p, jitter) => edgeSearch(p, jitter).edge;

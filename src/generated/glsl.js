@@ -328,11 +328,12 @@ export const cellular2DEdge = /* glsl */ `// webgl-cellular: cellular2DEdge, the
 // 13 sqrt(2) / 14 = 1.31 (the farthest any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws borders of even width.
-// Cost: cellular2D's 9 points, then 24 more points and bisectors around a's cell, each
-// with its own hash and a normalize: several times cellular2D (the bench measures it).
-// Accuracy: the bisector that gives the edge comes from a Voronoi neighbour of a, and the
-// 5x5 block around a's cell holds every neighbour: proven for jitter below 0.76, and
-// checked over the whole 289x289 period at jitters 0.8 and 1 (test/edge.test.js).
+// Exact for every P: b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
+// cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the
+// 5x5 cells around P hold the answer. Otherwise (never seen in 10^5 random points, where
+// F1 + 2 edge stays under 1.6) the ring 3 cells away is searched too; 4 away never counts.
+// Cost: cellular2D's 9 points, then 24 more points and bisectors, each with its own hash
+// and a normalize: several times cellular2D.
 // webgl-cellular: which cells of cellular2D's 3x3 block hold the nearest and second-nearest
 // feature points, and where a given cell's feature point lies. Shared by cellular2DCell,
 // cellular2DEdge and cellular2DGrad.
@@ -497,19 +498,32 @@ vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
 #ifndef CELLULAR_2D_EDGE_GLSL
 #define CELLULAR_2D_EDGE_GLSL
 
+// Lowers edge to P's distance to the bisector of a and the point of cell c, where a and the
+// result of cellular2DDelta are P minus each point: dot(midpoint - P, unit vector a to b).
+void cellular2DEdgeFold(inout float edge, vec2 a, vec2 Pi, vec2 Pf, vec2 c, float jitter) {
+  vec2 b = cellular2DDelta(Pi, Pf, c, jitter);
+  edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+}
+
 float cellular2DEdge(vec2 P, float jitter) {
   vec4 cells;
-  cellular2DNearestCells(P, jitter, cells);
+  float F1 = sqrt(cellular2DNearestCells(P, jitter, cells).x);
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec2 a = cellular2DDelta(Pi, Pf, cells.xy, jitter);
-  float edge = 100.0; // above any distance to a bisector in the block
+  float edge = 100.0; // above any distance to a bisector
   for (int i = -2; i <= 2; i++) {
     for (int j = -2; j <= 2; j++) {
-      if (i == 0 && j == 0) continue;
-      vec2 b = cellular2DDelta(Pi, Pf, cells.xy + vec2(float(i), float(j)), jitter);
-      // With a and b as P minus each point: dot(midpoint - P, unit vector from a to b).
-      edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+      vec2 c = vec2(float(i), float(j));
+      if (c != cells.xy) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+    }
+  }
+  if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter) {
+    for (int i = -3; i <= 3; i++) {
+      for (int j = -3; j <= 3; j++) {
+        vec2 c = vec2(float(i), float(j));
+        if (max(abs(c.x), abs(c.y)) == 3.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+      }
     }
   }
   return edge;
@@ -1291,11 +1305,12 @@ export const cellular3DEdge = /* glsl */ `// webgl-cellular: cellular3DEdge, the
 // any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws walls of even thickness.
-// Cost: cellular3D's 27 points, then 124 more points and bisectors around a's cube, each
-// with its own hash and a normalize: by far the costliest function here.
-// Accuracy: the plane that gives the edge comes from a Voronoi neighbour of a. Every such
-// neighbour seen lies within 2 cubes of a's cube in each axis, so the 5x5x5 block holds
-// it; this is sampled (random points against a 7x7x7 brute force), not proven.
+// Exact for every P: b's plane is at least (|b - P| - F1) / 2 from P, and a point 3 cubes
+// away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the 5x5x5
+// cubes around P hold the answer. Otherwise (never seen in 2x10^4 random points, where
+// F1 + 2 edge stays under 1.4) the shell 3 cubes away is searched too; 4 away never counts.
+// Cost: cellular3D's 27 points, then 124 more points and planes, each with its own hash
+// and a normalize: by far the costliest function here.
 // webgl-cellular: which cubes of cellular3D's 3x3x3 block hold the nearest and
 // second-nearest feature points, and where a given cube's feature point lies. Shared by
 // cellular3DCell, cellular3DEdge and cellular3DGrad.
@@ -1483,21 +1498,36 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
 #ifndef CELLULAR_3D_EDGE_GLSL
 #define CELLULAR_3D_EDGE_GLSL
 
+// Lowers edge to P's distance to the bisecting plane of a and the point of cube c, where a
+// and the result of cellular3DDelta are P minus each point.
+void cellular3DEdgeFold(inout float edge, vec3 a, vec3 Pi, vec3 Pc, vec3 c, float jitter) {
+  vec3 b = cellular3DDelta(Pi, Pc, c, jitter);
+  edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+}
+
 float cellular3DEdge(vec3 P, float jitter) {
   vec3 c1;
   vec3 c2;
-  cellular3DNearestCells(P, jitter, c1, c2);
+  float F1 = sqrt(cellular3DNearestCells(P, jitter, c1, c2).x);
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
   vec3 a = cellular3DDelta(Pi, Pc, c1, jitter);
-  float edge = 100.0; // above any distance to a bisector in the block
+  float edge = 100.0; // above any distance to a bisector
   for (int i = -2; i <= 2; i++) {
     for (int j = -2; j <= 2; j++) {
       for (int k = -2; k <= 2; k++) {
-        if (i == 0 && j == 0 && k == 0) continue;
-        vec3 b = cellular3DDelta(Pi, Pc, c1 + vec3(float(i), float(j), float(k)), jitter);
-        // With a and b as P minus each point: dot(midpoint - P, unit vector from a to b).
-        edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+        vec3 c = vec3(float(i), float(j), float(k));
+        if (c != c1) cellular3DEdgeFold(edge, a, Pi, Pc, c, jitter);
+      }
+    }
+  }
+  if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter) {
+    for (int i = -3; i <= 3; i++) {
+      for (int j = -3; j <= 3; j++) {
+        for (int k = -3; k <= 3; k++) {
+          vec3 c = vec3(float(i), float(j), float(k));
+          if (max(abs(c.x), max(abs(c.y), abs(c.z))) == 3.0) cellular3DEdgeFold(edge, a, Pi, Pc, c, jitter);
+        }
       }
     }
   }
