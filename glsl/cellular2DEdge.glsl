@@ -14,7 +14,8 @@
 // Exact for every P: b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
 // cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the
 // 5x5 cells around P hold the answer. Otherwise (rare: test/edge.test.js prints how near
-// its points come) the ring 3 cells away is searched too; 4 away never counts.
+// its points come) the ring 3 cells away is searched too; 4 away (3.07 from P) never
+// counts, as F1 + 2 edge <= 2R - F1 < 2.63 with R = 1.31 the farthest P is from its point.
 // Cost: cellular2D's 9 points, then 24 more points and bisectors, each with its own hash
 // and a normalize: several times cellular2D.
 #include "cellular-nearest2D.glsl"

@@ -14,7 +14,9 @@
 // Exact for every P: b's plane is at least (|b - P| - F1) / 2 from P, and a point 3 cubes
 // away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the 5x5x5
 // cubes around P hold the answer. Otherwise (rare: test/edge.test.js prints how near its
-// points come) the shell 3 cubes away is searched too; 4 away never counts.
+// points come) the shell 3 cubes away is searched too; 4 away (3.07 from P) never counts:
+// F1 + 2 edge is at most 2R - F1 (R = 1.60, the farthest P is from its point) and at most
+// 3 F1 + 2.21 (the point of a cube beside a's is within 2.21 of a), the lesser <= 2.96.
 // Cost: cellular3D's 27 points, then 124 more points and planes, each with its own hash
 // and a normalize: by far the costliest function here.
 #include "cellular-nearest3D.glsl"

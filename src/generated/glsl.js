@@ -330,8 +330,9 @@ export const cellular2DEdge = /* glsl */ `// webgl-cellular: cellular2DEdge, the
 // threshold on it draws borders of even width.
 // Exact for every P: b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
 // cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the
-// 5x5 cells around P hold the answer. Otherwise (never seen in 10^5 random points, where
-// F1 + 2 edge stays under 1.6) the ring 3 cells away is searched too; 4 away never counts.
+// 5x5 cells around P hold the answer. Otherwise (rare: test/edge.test.js prints how near
+// its points come) the ring 3 cells away is searched too; 4 away (3.07 from P) never
+// counts, as F1 + 2 edge <= 2R - F1 < 2.63 with R = 1.31 the farthest P is from its point.
 // Cost: cellular2D's 9 points, then 24 more points and bisectors, each with its own hash
 // and a normalize: several times cellular2D.
 // webgl-cellular: which cells of cellular2D's 3x3 block hold the nearest and second-nearest
@@ -1307,8 +1308,10 @@ export const cellular3DEdge = /* glsl */ `// webgl-cellular: cellular3DEdge, the
 // threshold on it draws walls of even thickness.
 // Exact for every P: b's plane is at least (|b - P| - F1) / 2 from P, and a point 3 cubes
 // away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the 5x5x5
-// cubes around P hold the answer. Otherwise (never seen in 2x10^4 random points, where
-// F1 + 2 edge stays under 1.4) the shell 3 cubes away is searched too; 4 away never counts.
+// cubes around P hold the answer. Otherwise (rare: test/edge.test.js prints how near its
+// points come) the shell 3 cubes away is searched too; 4 away (3.07 from P) never counts:
+// F1 + 2 edge is at most 2R - F1 (R = 1.60, the farthest P is from its point) and at most
+// 3 F1 + 2.21 (the point of a cube beside a's is within 2.21 of a), the lesser <= 2.96.
 // Cost: cellular3D's 27 points, then 124 more points and planes, each with its own hash
 // and a normalize: by far the costliest function here.
 // webgl-cellular: which cubes of cellular3D's 3x3x3 block hold the nearest and
