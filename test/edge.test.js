@@ -91,10 +91,10 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     }
   });
 
-  test.each([0, 1e4])('on the GPU matches the CPU around %d', { timeout: 30000 }, (centre) => {
+  test.each([0, -289, 1e4, 1e5])('on the GPU matches the CPU around %d', { timeout: 30000 }, (centre) => {
     const gl = webgl2();
     for (const jitter of [0.5, 1]) {
-      const near = randomPoints(components * 151 + centre + jitter * 10, components === 2 ? 4096 : 1024, components, centre, 8);
+      const near = randomPoints(components * 151 + Math.abs(centre) + jitter * 10, components === 2 ? 4096 : 1024, components, centre, 8);
       const { maxDelta } = compare(gl, variant, near, jitter);
       console.log(describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta));
       expect(maxDelta.value).toBeLessThanOrEqual(TOLERANCE);

@@ -77,10 +77,10 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     expect(worst).toBeLessThanOrEqual(bound);
   });
 
-  test.each([0, 1e4])(`on the GPU: matches the CPU around %d, and F equals the GPU's ${plain} bit for bit`, (centre) => {
+  test.each([0, -289, 1e4, 1e5])(`on the GPU: matches the CPU around %d, and F equals the GPU's ${plain} bit for bit`, (centre) => {
     const gl = webgl2();
     for (const jitter of [0.5, 1]) {
-      const near = randomPoints(components * 173 + centre + jitter * 10, 4096, components, centre, 8);
+      const near = randomPoints(components * 173 + Math.abs(centre) + jitter * 10, 4096, components, centre, 8);
       const { gpu, floats, maxDelta } = compare(gl, variant, near, jitter);
       console.log(describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta));
       for (const delta of Object.values(maxDelta)) expect(delta).toBeLessThanOrEqual(TOLERANCE);
