@@ -3,6 +3,7 @@
 import { afterAll, describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { edgeSearch } from '../src/cpu/edge.js';
+import { createFloatTarget, createProgramFromSources, renderProgramSources } from '../src/index.js';
 import { webgl2 } from './gl.js';
 import { randomPoints } from './random.js';
 import { bisectorDistance, exactEdge, featureDeltas } from './voronoi.js';
@@ -119,4 +120,47 @@ test('cellular3DEdge finds a face whose points are 3 cubes apart', () => {
   expect(missing - edge).toBeGreaterThan(edgeBound(3));
   expect(Math.abs(cpu.cellular3DEdge(...P, 1) - edge)).toBeLessThanOrEqual(edgeBound(3));
   expect(Math.abs(compare(webgl2(), 'cellular3DEdge', new Float32Array(P), 1).maxDelta.value)).toBeLessThanOrEqual(TOLERANCE);
+});
+
+// The outer ring is searched only where the bound asks for it, which no test point reaches;
+// here the GLSL is drawn with its condition forced true, against the CPU with the ring forced.
+test.each([
+  ['cellular2DEdge', 2],
+  ['cellular3DEdge', 3],
+])('%s with the outer ring always searched matches the CPU on the GPU', (variant, components) => {
+  const gl = webgl2();
+  const condition = 'if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter)';
+  const sources = renderProgramSources(variant, 'value');
+  expect(sources.fragment).toContain(condition);
+  const program = createProgramFromSources(gl, { ...sources, fragment: sources.fragment.replace(condition, 'if (true)') });
+  const SIDE = 32;
+  const view = { scale: 1 / 8, offset: [5, -3], z: 0.75, jitter: 1 };
+  const target = createFloatTarget(gl, SIDE, SIDE);
+  const vertexArray = gl.createVertexArray();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+  gl.viewport(0, 0, SIDE, SIDE);
+  gl.useProgram(program);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_scale'), view.scale);
+  gl.uniform2f(gl.getUniformLocation(program, 'u_offset'), ...view.offset);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_jitter'), view.jitter);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_z'), view.z);
+  gl.bindVertexArray(vertexArray);
+  gl.drawArrays(gl.TRIANGLES, 0, 3);
+  gl.bindVertexArray(null);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  const pixels = target.read();
+  target.dispose();
+  gl.deleteVertexArray(vertexArray);
+  gl.deleteProgram(program);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  let max = 0;
+  for (let y = 0; y < SIDE; y++) {
+    for (let x = 0; x < SIDE; x++) {
+      // A power-of-two scale keeps the pixel centres exact: the GPU sees these P.
+      const P = [(x + 0.5) * view.scale + view.offset[0], (y + 0.5) * view.scale + view.offset[1], view.z].slice(0, components);
+      max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - edgeSearch(P, view.jitter, 'always').edge));
+    }
+  }
+  console.log(`${variant}, outer ring forced: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`);
+  expect(max).toBeLessThanOrEqual(TOLERANCE);
 });
