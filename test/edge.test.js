@@ -23,14 +23,14 @@ afterAll(disposeSamplers);
 //   keeps each point 1/14 inside its cell), so the direction is off by at most
 //   7 sqrt(d) 16u, plus 4u for the square root and division.
 // - the dot product of the midpoint (length under 4 sqrt(d)) with the unit vector: the
-//   midpoint's error times 1, plus 4 sqrt(d) times the direction's error, plus d roundings
-//   of products and sums under 4 sqrt(d): 2u d each, doubled.
+//   midpoint's error times 1, plus 4 sqrt(d) times the direction's error, plus d products
+//   under 4 (2u each) and d - 1 sums under 8 (4u each): under 6u d.
 // The minimum over bisectors moves by no more than the largest single error; a near tie
 // for the nearest point makes both sides nearly 0, which this bound also covers.
 const u = 2 ** -24;
 const edgeBound = (d) => {
   const direction = 7 * Math.sqrt(d) * 16 * u + 4 * u;
-  return 7 * u * Math.sqrt(d) + 4 * Math.sqrt(d) * direction + 4 * u * d;
+  return 7 * u * Math.sqrt(d) + 4 * Math.sqrt(d) * direction + 6 * u * d;
 };
 
 const cases = [
