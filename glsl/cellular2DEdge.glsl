@@ -1,0 +1,58 @@
+// webgl-cellular: cellular2DEdge, the exact distance from P to the edge of its Voronoi cell.
+// Feature points: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Two-pass edge
+// distance: Inigo Quilez, "Voronoi edges" (2012). Written anew here.
+//
+//   float cellular2DEdge(vec2 P)                 jitter 1.0
+//   float cellular2DEdge(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns the Euclidean distance from P to the nearest point of the border of the cell of
+// cellular2D's nearest feature point a: the minimum, over the other points b, of P's
+// distance to the perpendicular bisector of a and b. 0 on the border, and below
+// 13 sqrt(2) / 14 = 1.31 (the farthest any point is from its nearest feature point).
+// Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
+// threshold on it draws borders of even width.
+// Exact for every P: b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
+// cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the
+// 5x5 cells around P hold the answer. Otherwise (rare: test/edge.test.js prints how near
+// its points come) the ring 3 cells away is searched too; 4 away (3.07 from P) never
+// counts, as F1 + 2 edge <= 2R - F1 < 2.63 with R = 1.31 the farthest P is from its point.
+// Cost: cellular2D's 9 points, then 24 more points and bisectors, each with its own hash
+// and a normalize: several times cellular2D.
+#include "cellular-nearest2D.glsl"
+#ifndef CELLULAR_2D_EDGE_GLSL
+#define CELLULAR_2D_EDGE_GLSL
+
+// Lowers edge to P's distance to the bisector of a and the point of cell c, where a and the
+// result of cellular2DDelta are P minus each point: dot(midpoint - P, unit vector a to b).
+void cellular2DEdgeFold(inout float edge, vec2 a, vec2 Pi, vec2 Pf, vec2 c, float jitter) {
+  vec2 b = cellular2DDelta(Pi, Pf, c, jitter);
+  edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+}
+
+float cellular2DEdge(vec2 P, float jitter) {
+  vec4 cells;
+  float F1 = sqrt(cellular2DNearestCells(P, jitter, cells).x);
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  vec2 a = cellular2DDelta(Pi, Pf, cells.xy, jitter);
+  float edge = 100.0; // above any distance to a bisector
+  for (int i = -2; i <= 2; i++) {
+    for (int j = -2; j <= 2; j++) {
+      vec2 c = vec2(float(i), float(j));
+      if (c != cells.xy) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+    }
+  }
+  if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter) {
+    for (int i = -3; i <= 3; i++) {
+      for (int j = -3; j <= 3; j++) {
+        vec2 c = vec2(float(i), float(j));
+        if (max(abs(c.x), abs(c.y)) == 3.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+      }
+    }
+  }
+  return edge;
+}
+
+float cellular2DEdge(vec2 P) { return cellular2DEdge(P, 1.0); }
+
+#endif
