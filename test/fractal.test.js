@@ -11,7 +11,14 @@ import { randomPoints } from './random.js';
 const SIZE = 64;
 // A power-of-two scale keeps every pixel centre exact in float32.
 const VIEW = { scale: 1 / 16, offset: [3, -2], z: 0.25 };
-const mapping = { F1: ([a]) => a, F2: ([, b]) => b, 'F2-F1': ([a, b]) => f32(b - a), 'F1*F2': ([a, b]) => f32(a * b) };
+const mapping = {
+  F1: ([a]) => a,
+  F2: ([, b]) => b,
+  'F2-F1': ([a, b]) => f32(b - a),
+  'F1*F2': ([a, b]) => f32(a * b),
+  value: (v) => v,
+  'cell value': (cell) => cell.value[0],
+};
 
 /** The CPU basis of a renderer: the variant (or its configurable counterpart) through the output. */
 function cpuBasis({ variant, output, configurable = false, metric = 'euclidean' }, { jitter, period, seed }) {
@@ -48,6 +55,8 @@ const CASES = [
   [{ variant: 'cellular3D', output: 'F2-F1', fractal: 'ridged' }, { jitter: 1, octaves: 5, lacunarity: 1.7, gain: 0.65 }],
   [{ variant: 'cellular2x2x2', output: 'F1*F2', fractal: 'fbm' }, { jitter: 0.6, octaves: 3, lacunarity: 2.5, gain: 0.4 }],
   [{ variant: 'cellularSlice2D', output: 'F1', fractal: 'ridged' }, { jitter: 1, octaves: 6, lacunarity: 2, gain: 0.5 }],
+  [{ variant: 'cellular2DEdge', output: 'value', fractal: 'ridged' }, { jitter: 1, octaves: 4, lacunarity: 2, gain: 0.5 }],
+  [{ variant: 'cellular3DCell', output: 'cell value', fractal: 'fbm' }, { jitter: 1, octaves: 3, lacunarity: 2, gain: 0.6 }],
   [{ variant: 'cellular2D', output: 'F2-F1', fractal: 'ridged', configurable: true, metric: 'chebyshev' }, { jitter: 1, octaves: 4, lacunarity: 3, gain: 0.5, period: [4, 6], seed: 2 }],
   [{ variant: 'cellular3D', output: 'F1', fractal: 'fbm', configurable: true, metric: 'manhattan' }, { jitter: 0.9, octaves: 3, lacunarity: 2, gain: 0.5, period: [5, 5, 3], seed: 11 }],
 ];
@@ -78,7 +87,7 @@ test.each(['fbm', 'ridged'])('%s of one octave is its basis, bit for bit, on the
   }
 });
 
-test('fBm lies between its lowest and highest octave, ridged sums in [0, 1]', () => {
+test('fBm lies between its lowest and highest octave, ridged sums in [0, 1]', { timeout: 30000 }, () => {
   // A weighted mean of float32 values can pass its largest term by a few rounding errors of
   // the sum: at most (octaves + 1) float32 ulps, relatively.
   const points = randomPoints(41, 5000, 2, 0, 100);
