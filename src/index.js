@@ -8,3 +8,5 @@ export { renderProgramSources, sampleProgramSources } from './webgl/sources.js';
 export { createFloatTarget } from './webgl/float-target.js';
 export { createCellularRenderer } from './webgl/renderer.js';
 export { createCellularSampler } from './webgl/sampler.js';
+export { ramps } from './ramps.js';
+export { viewSnippetSource } from './webgl/sources.js';

@@ -417,6 +417,12 @@ vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
 
 /** Program templates used by the WebGL2 helpers (internal). */
 export const programTemplates = {
+  "color.glsl": /* glsl */ `// The colour stage, CELLULAR_COLOR(value) for render.frag and snippet.frag: the tone, then a
+// ramp. Before this come tone.glsl, one ramp-*.glsl and #defines of CELLULAR_RAMP (the ramp
+// function's name), CELLULAR_CONTRAST and CELLULAR_INVERT (uniforms in the renderer,
+// numbers in a snippet).
+#define CELLULAR_COLOR(value) vec4(CELLULAR_RAMP(cellularTone(value, CELLULAR_CONTRAST, CELLULAR_INVERT)), 1.0)
+`,
   "fullscreen.vert": /* glsl */ `// One triangle that covers the viewport, made from gl_VertexID alone: no buffers.
 void main() {
   vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
@@ -428,6 +434,200 @@ float cellularOutputF1(vec2 F) { return F.x; }
 float cellularOutputF2(vec2 F) { return F.y; }
 float cellularOutputF2MinusF1(vec2 F) { return F.y - F.x; }
 float cellularOutputF1TimesF2(vec2 F) { return F.x * F.y; }
+`,
+  "ramp-grey.glsl": /* glsl */ `// The grey ramp: t in [0, 1] to the grey of that level, black to white.
+#ifndef CELLULAR_RAMP_GREY_GLSL
+#define CELLULAR_RAMP_GREY_GLSL
+
+vec3 cellularRampGrey(float t) { return vec3(clamp(t, 0.0, 1.0)); }
+
+#endif
+`,
+  "ramp-inferno.glsl": /* glsl */ `// The inferno colour ramp: t in [0, 1] to an sRGB colour, dark to light.
+// Colours: matplotlib's inferno (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
+// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
+#ifndef CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS 17
+
+// The colour at t, clamped to [0, 1], between the two stops around it.
+vec3 cellularRampStops(vec3 stops[CELLULAR_RAMP_STOPS], float t) {
+  float x = clamp(t, 0.0, 1.0) * float(CELLULAR_RAMP_STOPS - 1);
+  int i = min(int(x), CELLULAR_RAMP_STOPS - 2);
+  return mix(stops[i], stops[i + 1], x - float(i));
+}
+
+#endif
+#ifndef CELLULAR_RAMP_INFERNO_GLSL
+#define CELLULAR_RAMP_INFERNO_GLSL
+
+const vec3 cellularInfernoStops[CELLULAR_RAMP_STOPS] = vec3[](
+  vec3(0.0000, 0.0000, 0.0157),
+  vec3(0.0431, 0.0275, 0.1412),
+  vec3(0.1294, 0.0471, 0.2902),
+  vec3(0.2392, 0.0353, 0.3961),
+  vec3(0.3412, 0.0627, 0.4314),
+  vec3(0.4431, 0.0980, 0.4314),
+  vec3(0.5412, 0.1333, 0.4157),
+  vec3(0.6392, 0.1725, 0.3804),
+  vec3(0.7373, 0.2157, 0.3294),
+  vec3(0.8235, 0.2745, 0.2667),
+  vec3(0.8941, 0.3529, 0.1922),
+  vec3(0.9451, 0.4510, 0.1137),
+  vec3(0.9765, 0.5569, 0.0353),
+  vec3(0.9882, 0.6745, 0.0667),
+  vec3(0.9765, 0.7961, 0.2078),
+  vec3(0.9490, 0.9176, 0.4118),
+  vec3(0.9882, 1.0000, 0.6431)
+);
+
+vec3 cellularRampInferno(float t) { return cellularRampStops(cellularInfernoStops, t); }
+
+#endif
+`,
+  "ramp-magma.glsl": /* glsl */ `// The magma colour ramp: t in [0, 1] to an sRGB colour, dark to light.
+// Colours: matplotlib's magma (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
+// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
+#ifndef CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS 17
+
+// The colour at t, clamped to [0, 1], between the two stops around it.
+vec3 cellularRampStops(vec3 stops[CELLULAR_RAMP_STOPS], float t) {
+  float x = clamp(t, 0.0, 1.0) * float(CELLULAR_RAMP_STOPS - 1);
+  int i = min(int(x), CELLULAR_RAMP_STOPS - 2);
+  return mix(stops[i], stops[i + 1], x - float(i));
+}
+
+#endif
+#ifndef CELLULAR_RAMP_MAGMA_GLSL
+#define CELLULAR_RAMP_MAGMA_GLSL
+
+const vec3 cellularMagmaStops[CELLULAR_RAMP_STOPS] = vec3[](
+  vec3(0.0000, 0.0000, 0.0157),
+  vec3(0.0392, 0.0314, 0.1333),
+  vec3(0.1137, 0.0667, 0.2784),
+  vec3(0.2118, 0.0627, 0.4196),
+  vec3(0.3176, 0.0706, 0.4863),
+  vec3(0.4157, 0.1098, 0.5059),
+  vec3(0.5137, 0.1490, 0.5059),
+  vec3(0.6118, 0.1804, 0.4980),
+  vec3(0.7176, 0.2157, 0.4745),
+  vec3(0.8157, 0.2549, 0.4353),
+  vec3(0.9059, 0.3216, 0.3882),
+  vec3(0.9608, 0.4196, 0.3608),
+  vec3(0.9882, 0.5373, 0.3804),
+  vec3(0.9961, 0.6549, 0.4471),
+  vec3(0.9961, 0.7686, 0.5333),
+  vec3(0.9922, 0.8863, 0.6392),
+  vec3(0.9882, 0.9922, 0.7490)
+);
+
+vec3 cellularRampMagma(float t) { return cellularRampStops(cellularMagmaStops, t); }
+
+#endif
+`,
+  "ramp-plasma.glsl": /* glsl */ `// The plasma colour ramp: t in [0, 1] to an sRGB colour, dark to light.
+// Colours: matplotlib's plasma (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
+// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
+#ifndef CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS 17
+
+// The colour at t, clamped to [0, 1], between the two stops around it.
+vec3 cellularRampStops(vec3 stops[CELLULAR_RAMP_STOPS], float t) {
+  float x = clamp(t, 0.0, 1.0) * float(CELLULAR_RAMP_STOPS - 1);
+  int i = min(int(x), CELLULAR_RAMP_STOPS - 2);
+  return mix(stops[i], stops[i + 1], x - float(i));
+}
+
+#endif
+#ifndef CELLULAR_RAMP_PLASMA_GLSL
+#define CELLULAR_RAMP_PLASMA_GLSL
+
+const vec3 cellularPlasmaStops[CELLULAR_RAMP_STOPS] = vec3[](
+  vec3(0.0510, 0.0314, 0.5294),
+  vec3(0.1922, 0.0196, 0.5922),
+  vec3(0.2980, 0.0078, 0.6314),
+  vec3(0.4000, 0.0000, 0.6549),
+  vec3(0.4941, 0.0118, 0.6588),
+  vec3(0.5843, 0.0667, 0.6314),
+  vec3(0.6667, 0.1373, 0.5843),
+  vec3(0.7373, 0.2078, 0.5294),
+  vec3(0.8000, 0.2784, 0.4706),
+  vec3(0.8549, 0.3529, 0.4157),
+  vec3(0.9020, 0.4235, 0.3608),
+  vec3(0.9412, 0.5020, 0.3059),
+  vec3(0.9725, 0.5843, 0.2510),
+  vec3(0.9922, 0.6745, 0.2000),
+  vec3(0.9922, 0.7725, 0.1529),
+  vec3(0.9725, 0.8745, 0.1451),
+  vec3(0.9412, 0.9765, 0.1294)
+);
+
+vec3 cellularRampPlasma(float t) { return cellularRampStops(cellularPlasmaStops, t); }
+
+#endif
+`,
+  "ramp-stops.glsl": /* glsl */ `// Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
+#ifndef CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS 17
+
+// The colour at t, clamped to [0, 1], between the two stops around it.
+vec3 cellularRampStops(vec3 stops[CELLULAR_RAMP_STOPS], float t) {
+  float x = clamp(t, 0.0, 1.0) * float(CELLULAR_RAMP_STOPS - 1);
+  int i = min(int(x), CELLULAR_RAMP_STOPS - 2);
+  return mix(stops[i], stops[i + 1], x - float(i));
+}
+
+#endif
+`,
+  "ramp-viridis.glsl": /* glsl */ `// The viridis colour ramp: t in [0, 1] to an sRGB colour, dark to light.
+// Colours: matplotlib's viridis (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
+// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
+#ifndef CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS_GLSL
+#define CELLULAR_RAMP_STOPS 17
+
+// The colour at t, clamped to [0, 1], between the two stops around it.
+vec3 cellularRampStops(vec3 stops[CELLULAR_RAMP_STOPS], float t) {
+  float x = clamp(t, 0.0, 1.0) * float(CELLULAR_RAMP_STOPS - 1);
+  int i = min(int(x), CELLULAR_RAMP_STOPS - 2);
+  return mix(stops[i], stops[i + 1], x - float(i));
+}
+
+#endif
+#ifndef CELLULAR_RAMP_VIRIDIS_GLSL
+#define CELLULAR_RAMP_VIRIDIS_GLSL
+
+const vec3 cellularViridisStops[CELLULAR_RAMP_STOPS] = vec3[](
+  vec3(0.2667, 0.0039, 0.3294),
+  vec3(0.2824, 0.0941, 0.4157),
+  vec3(0.2784, 0.1765, 0.4824),
+  vec3(0.2588, 0.2510, 0.5255),
+  vec3(0.2314, 0.3216, 0.5451),
+  vec3(0.2000, 0.3882, 0.5529),
+  vec3(0.1725, 0.4471, 0.5569),
+  vec3(0.1490, 0.5098, 0.5569),
+  vec3(0.1294, 0.5686, 0.5490),
+  vec3(0.1216, 0.6275, 0.5333),
+  vec3(0.1569, 0.6824, 0.5020),
+  vec3(0.2471, 0.7373, 0.4510),
+  vec3(0.3686, 0.7882, 0.3843),
+  vec3(0.5176, 0.8314, 0.2941),
+  vec3(0.6784, 0.8627, 0.1882),
+  vec3(0.8471, 0.8863, 0.0980),
+  vec3(0.9922, 0.9059, 0.1451)
+);
+
+vec3 cellularRampViridis(float t) { return cellularRampStops(cellularViridisStops, t); }
+
+#endif
 `,
   "render.frag": /* glsl */ `// The fragment shader around one cellular function. The JS helper defines, before this:
 //   CELLULAR_VALUE(P, jitter)  the value to show at P, e.g. cellularOutputF1(cellular2D(P, jitter))
@@ -473,5 +673,39 @@ void main() {
 #endif
   cellularColor = vec4(F, 0.0, 1.0);
 }
+`,
+  "snippet.frag": /* glsl */ `// A stand-alone fragment shader for one view, its numbers written in: what the playground
+// copies. Before this come the function, the output mappings, the colour stage, and
+// #defines of CELLULAR_VALUE(P, jitter), CELLULAR_3D for a vec3 function, and the view:
+// CELLULAR_SCALE (noise units per pixel), CELLULAR_OFFSET (a vec2), CELLULAR_JITTER, CELLULAR_Z.
+out vec4 cellularColor;
+
+void main() {
+  vec2 xy = gl_FragCoord.xy * CELLULAR_SCALE + CELLULAR_OFFSET;
+#ifdef CELLULAR_3D
+  vec3 P = vec3(xy, CELLULAR_Z);
+#else
+  vec2 P = xy;
+#endif
+  cellularColor = CELLULAR_COLOR(CELLULAR_VALUE(P, CELLULAR_JITTER));
+}
+`,
+  "tone-uniforms.glsl": /* glsl */ `// The tone's numbers as uniforms, for the renderer's colour stage.
+uniform float u_contrast;
+uniform bool u_invert;
+#define CELLULAR_CONTRAST u_contrast
+#define CELLULAR_INVERT u_invert
+`,
+  "tone.glsl": /* glsl */ `// The tone between a value and its colour: contrast about mid-grey, clamped to [0, 1],
+// then turned over if asked.
+#ifndef CELLULAR_TONE_GLSL
+#define CELLULAR_TONE_GLSL
+
+float cellularTone(float value, float contrast, bool invert) {
+  float t = clamp((value - 0.5) * contrast + 0.5, 0.0, 1.0);
+  return invert ? 1.0 - t : t;
+}
+
+#endif
 `,
 };

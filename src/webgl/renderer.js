@@ -2,6 +2,7 @@
 // canvas or to a float target, with scale, offset, jitter and z as uniforms.
 import { CellularError, checkChoice, checkKeys, checkNumber, checkWebGL2 } from '../checks.js';
 import { variants, outputs } from '../variants.js';
+import { ramps } from '../ramps.js';
 import { createProgramFromSources } from './program.js';
 import { renderProgramSources } from './sources.js';
 import { checkFloatTarget } from './float-target.js';
@@ -12,6 +13,8 @@ import { checkFloatTarget } from './float-target.js';
  * @property {[number, number]} [offset=[0, 0]] noise coordinate of the target's corner
  * @property {number} [jitter] in [0, 1]; the function's default when left out
  * @property {number} [z=0] the z coordinate (or time) of the 3D functions
+ * @property {number} [contrast=1] with a ramp: the value's contrast about 0.5, at least 0
+ * @property {boolean} [invert=false] with a ramp: turn the toned value over (1 − t)
  * @property {import('./float-target.js').FloatTarget | null} [target=null] null: the canvas
  */
 
@@ -19,46 +22,53 @@ import { checkFloatTarget } from './float-target.js';
  * @typedef {object} CellularRenderer
  * @property {import('../variants.js').CellularVariant} variant
  * @property {import('../variants.js').CellularOutput} output
+ * @property {import('../ramps.js').CellularRamp | null} ramp the colour ramp; null: the raw value as grey
  * @property {WebGLProgram} program
  * @property {(params?: RenderParams) => void} render draws one full-screen triangle
  * @property {() => void} dispose deletes the program and vertex array
  */
 
-const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'target'];
+const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'contrast', 'invert', 'target'];
 
 /**
- * Builds the program for one cellular function and output mapping.
+ * Builds the program for one cellular function and output mapping, and optionally a colour
+ * ramp (which makes the program's colour ramp(tone(value)) instead of the raw value).
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../variants.js').CellularVariant, output?: import('../variants.js').CellularOutput }} [options]
+ * @param {{ variant?: import('../variants.js').CellularVariant, output?: import('../variants.js').CellularOutput,
+ *   ramp?: import('../ramps.js').CellularRamp | null }} [options]
  * @returns {CellularRenderer}
  */
 export function createCellularRenderer(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant', 'output'], 'createCellularRenderer');
-  const { variant = 'cellular2D', output = 'F1' } = options;
+  checkKeys(options, ['variant', 'output', 'ramp'], 'createCellularRenderer');
+  const { variant = 'cellular2D', output = 'F1', ramp = null } = options;
   checkChoice(variant, variants, 'variant');
   checkChoice(output, outputs, 'output');
+  if (ramp !== null) checkChoice(ramp, ramps, 'ramp');
 
-  const program = createProgramFromSources(gl, renderProgramSources(variant, output));
+  const program = createProgramFromSources(gl, renderProgramSources(variant, output, ramp));
   const vertexArray = gl.createVertexArray();
   const uniform = (name) => gl.getUniformLocation(program, name);
-  const locations = { scale: uniform('u_scale'), offset: uniform('u_offset'), jitter: uniform('u_jitter'), z: uniform('u_z') };
+  const locations = { scale: uniform('u_scale'), offset: uniform('u_offset'), jitter: uniform('u_jitter'), z: uniform('u_z'), contrast: uniform('u_contrast'), invert: uniform('u_invert') };
   let disposed = false;
 
   return {
     variant,
     output,
+    ramp,
     program,
     render(params = {}) {
       if (disposed) throw new CellularError(`render() on the disposed renderer "${variant} ${output}"`);
       checkKeys(params, RENDER_KEYS, 'render');
-      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, target = null } = params;
+      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, contrast = 1, invert = false, target = null } = params;
       checkNumber(scale, 'scale', Number.MIN_VALUE);
       if (!Array.isArray(offset) || offset.length !== 2) throw new CellularError(`offset must be [x, y], got ${JSON.stringify(offset)}`);
       checkNumber(offset[0], 'offset[0]');
       checkNumber(offset[1], 'offset[1]');
       checkNumber(jitter, 'jitter', 0, 1);
       checkNumber(z, 'z');
+      checkNumber(contrast, 'contrast', 0);
+      if (typeof invert !== 'boolean') throw new CellularError(`invert must be true or false, got ${JSON.stringify(invert)}`);
       if (target !== null) checkFloatTarget(target, gl);
       checkWebGL2(gl);
 
@@ -69,6 +79,10 @@ export function createCellularRenderer(gl, options = {}) {
       gl.uniform2f(locations.offset, offset[0], offset[1]);
       gl.uniform1f(locations.jitter, jitter);
       gl.uniform1f(locations.z, z);
+      if (ramp) {
+        gl.uniform1f(locations.contrast, contrast);
+        gl.uniform1i(locations.invert, invert ? 1 : 0);
+      }
       gl.bindVertexArray(vertexArray);
       gl.drawArrays(gl.TRIANGLES, 0, 3);
       gl.bindVertexArray(null);
