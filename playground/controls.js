@@ -1,0 +1,74 @@
+// The control panel (lil-gui), bound to the settings object itself. Functions, outputs and
+// ramps are listed from the library's tables.
+import GUI from 'lil-gui';
+import { outputs, ramps, variants } from '../src/index.js';
+import { defaults, limits } from './settings.js';
+import { MAX_EXPORT_SIDE } from './export-png.js';
+
+/**
+ * @param {object} settings the live settings, edited in place
+ * @param {{ changed: () => void, exportPNG: (width: number, height: number) => void, toggleSnippet: () => void }} actions
+ */
+export function createControls(settings, actions) {
+  const gui = new GUI({ title: 'webgl-cellular' });
+  const number = (folder, key, name, step) => folder.add(settings, key, ...limits[key], step).name(name);
+
+  const noise = gui.addFolder('Noise');
+  noise
+    .add(settings, 'variant', Object.keys(variants))
+    .name('function')
+    .onChange((variant) => {
+      // Each function has its own best jitter (0.8 keeps the 2×2 searches free of seams).
+      settings.jitter = variants[variant].defaultJitter;
+      jitter.updateDisplay();
+      showMotion();
+    });
+  const jitter = number(noise, 'jitter', 'jitter', 0.01);
+  noise.add(settings, 'output', Object.keys(outputs)).name('output');
+
+  const view = gui.addFolder('View (drag, wheel, pinch)');
+  number(view, 'cell', 'cell size (CSS px)', 1);
+  view.add(settings, 'x').name('centre x');
+  view.add(settings, 'y').name('centre y');
+  view.add({ reset: () => Object.assign(settings, { cell: defaults.cell, x: defaults.x, y: defaults.y }) }, 'reset').name('reset view');
+
+  const motion = gui.addFolder('Z / time (3D functions)');
+  number(motion, 'z', 'z', 0.01).listen();
+  motion.add(settings, 'play').name('play');
+  number(motion, 'speed', 'speed (z per second)', 0.01);
+  const showMotion = () => motion.show(variants[settings.variant].is3D);
+  showMotion();
+
+  const colour = gui.addFolder('Colour');
+  colour.add(settings, 'ramp', Object.keys(ramps)).name('ramp');
+  number(colour, 'contrast', 'contrast', 0.01);
+  colour.add(settings, 'invert').name('invert');
+
+  const canvas = gui.addFolder('Canvas');
+  number(canvas, 'resolution', 'resolution scale', 0.125);
+
+  // The export size follows the canvas's until the user sets one of their own.
+  const exporting = { width: 1, height: 1 };
+  let canvasSize = [1, 1];
+  const output = gui.addFolder('Export and share');
+  output.add({ snippet: actions.toggleSnippet }, 'snippet').name('GLSL snippet');
+  output.add(exporting, 'width', 1, MAX_EXPORT_SIDE, 1).name('PNG width (px)').listen();
+  output.add(exporting, 'height', 1, MAX_EXPORT_SIDE, 1).name('PNG height (px)').listen();
+  output.add({ canvas: () => Object.assign(exporting, { width: canvasSize[0], height: canvasSize[1] }) }, 'canvas').name('use canvas size');
+  output.add({ png: () => actions.exportPNG(exporting.width, exporting.height) }, 'png').name('export PNG');
+
+  gui.onChange(actions.changed);
+
+  return {
+    /** Tells the panel the canvas's size in pixels. */
+    canvasSizeChanged(size) {
+      if (exporting.width === canvasSize[0] && exporting.height === canvasSize[1]) Object.assign(exporting, { width: size[0], height: size[1] });
+      canvasSize = size;
+    },
+    /** Shows settings that changed elsewhere (the hash, a gesture). */
+    refresh() {
+      gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
+      showMotion();
+    },
+  };
+}

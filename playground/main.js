@@ -1,0 +1,148 @@
+// The playground: one canvas that shows the settings' view, redrawn on the frame after
+// anything changes. The program is rebuilt only when the function, output or ramp changes
+// (they change the GLSL); every other setting is a uniform.
+import { createCellularRenderer, variants } from '../src/index.js';
+import { createControls } from './controls.js';
+import { download, exportPNG } from './export-png.js';
+import { listenForGestures } from './gestures.js';
+import { createReadouts } from './readouts.js';
+import { hashFromSettings, limits, settingsFromHash } from './settings.js';
+import { createSnippetPanel } from './snippet-panel.js';
+import { pan, viewTransform, zoomAbout } from './view.js';
+import './style.css';
+
+const canvas = document.querySelector('#view');
+const message = document.querySelector('#message');
+const state = (name, text = '') => {
+  document.documentElement.dataset.state = name; // for the browser tests: ready, lost or no-webgl2
+  message.textContent = text;
+  message.hidden = !text;
+};
+
+// preserveDrawingBuffer: the picture stays readable (readPixels, screenshots) after it is shown.
+const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true, antialias: false, depth: false });
+if (!gl) {
+  state('no-webgl2', 'This playground needs WebGL2, and this browser offers none here. Try a current Chrome, Edge, Firefox or Safari, with hardware acceleration turned on.');
+} else {
+  start(gl);
+}
+
+function start(gl) {
+  const { settings } = settingsFromHash(location.hash);
+  const readouts = createReadouts(document.querySelector('#readouts'));
+  const snippet = createSnippetPanel(document.querySelector('#snippet'));
+  let renderer = null;
+  let dirty = true;
+  let hashTimer = null;
+  let cssSize = [canvas.clientWidth, canvas.clientHeight];
+  let devicePixels = [Math.round(cssSize[0] * devicePixelRatio), Math.round(cssSize[1] * devicePixelRatio)];
+
+  const changed = () => {
+    dirty = true;
+    controls.refresh();
+    // The hash trails the view a little, so a drag does not write history at every step.
+    clearTimeout(hashTimer);
+    hashTimer = setTimeout(() => history.replaceState(null, '', hashFromSettings(settings)), 100);
+  };
+
+  const pixelsPerCss = () => devicePixelRatio * settings.resolution;
+  const params = (width, height, ratio) => ({
+    ...viewTransform(settings, width, height, ratio),
+    jitter: settings.jitter,
+    z: settings.z,
+    contrast: settings.contrast,
+    invert: settings.invert,
+  });
+
+  /** The renderer of the current function, output and ramp, built when they change. */
+  function currentRenderer() {
+    const { variant, output, ramp } = settings;
+    if (renderer && renderer.variant === variant && renderer.output === output && renderer.ramp === ramp) return renderer;
+    renderer?.dispose();
+    renderer = createCellularRenderer(gl, { variant, output, ramp });
+    return renderer;
+  }
+
+  const controls = createControls(settings, {
+    changed,
+    toggleSnippet: () => {
+      snippet.toggle();
+      dirty = true;
+    },
+    exportPNG: async (width, height) => {
+      const blob = await exportPNG(gl, (target) => currentRenderer().render({ ...params(width, height, (width / canvas.width) * pixelsPerCss()), target }), width, height);
+      download(blob, `${settings.variant}-${settings.output}-${width}x${height}.png`);
+    },
+  });
+
+  function resize() {
+    const ratio = settings.resolution;
+    const width = Math.max(1, Math.round(devicePixels[0] * ratio));
+    const height = Math.max(1, Math.round(devicePixels[1] * ratio));
+    if (canvas.width !== width || canvas.height !== height) {
+      canvas.width = width;
+      canvas.height = height;
+      controls.canvasSizeChanged([width, height]);
+      dirty = true;
+    }
+  }
+
+  new ResizeObserver(([entry]) => {
+    cssSize = [entry.contentRect.width, entry.contentRect.height];
+    devicePixels = cssSize.map((side) => Math.round(side * devicePixelRatio));
+    resize();
+  }).observe(canvas);
+
+  listenForGestures(canvas, {
+    pan: (dx, dy) => {
+      Object.assign(settings, pan(settings, dx, dy));
+      changed();
+    },
+    zoom: (factor, px, py) => {
+      Object.assign(settings, zoomAbout(settings, factor, px, py, limits.cell));
+      changed();
+    },
+  });
+
+  addEventListener('hashchange', () => {
+    Object.assign(settings, settingsFromHash(location.hash).settings);
+    controls.refresh();
+    dirty = true;
+  });
+
+  canvas.addEventListener('webglcontextlost', (event) => {
+    event.preventDefault(); // asks the browser to restore the context
+    renderer = null; // its program died with the context
+    canvas.dataset.drawn = '';
+    state('lost', 'The WebGL2 context was lost; waiting for the browser to restore it…');
+  });
+  canvas.addEventListener('webglcontextrestored', () => {
+    readouts.attach(gl);
+    state('ready');
+    dirty = true;
+  });
+
+  readouts.attach(gl);
+  history.replaceState(null, '', hashFromSettings(settings));
+  state('ready');
+  let last = performance.now();
+  requestAnimationFrame(function frame(now) {
+    requestAnimationFrame(frame);
+    if (gl.isContextLost()) return;
+    resize();
+    if (settings.play && variants[settings.variant].is3D) {
+      settings.z = Math.min(Math.max(settings.z + settings.speed * ((now - last) / 1000), limits.z[0]), limits.z[1]);
+      changed();
+    }
+    last = now;
+    if (dirty) {
+      dirty = false;
+      const view = params(canvas.width, canvas.height, pixelsPerCss());
+      const drawing = currentRenderer(); // built outside the timing: compiling is not drawing
+      readouts.measure(() => drawing.render(view), canvas.width, canvas.height, now);
+      canvas.dataset.drawn = hashFromSettings(settings); // what the canvas shows, for the browser tests
+      if (snippet.open) snippet.update({ ...settings, ...view }, canvas.width, canvas.height);
+    }
+    readouts.poll(canvas.width, canvas.height, now);
+  });
+}

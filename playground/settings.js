@@ -1,0 +1,60 @@
+// The playground's settings: one plain object that the controls edit, the view draws and
+// the URL hash stores. Choices come from the library's tables, so new functions, outputs
+// and ramps appear here by themselves.
+import { outputs, ramps, variants } from '../src/index.js';
+
+/** The view a fresh page shows. */
+export const defaults = Object.freeze({
+  variant: 'cellular2D',
+  output: 'F1',
+  jitter: variants.cellular2D.defaultJitter,
+  cell: 48, // CSS pixels per noise unit (one cell)
+  x: 0, // noise coordinates of the canvas centre
+  y: 0,
+  z: 0,
+  play: false,
+  speed: 0.25, // z units per second while playing
+  ramp: 'viridis',
+  contrast: 1,
+  invert: false,
+  resolution: 1, // canvas pixels per device pixel
+});
+
+/** The allowed range of each number: [min, max]. */
+export const limits = Object.freeze({
+  jitter: [0, 1],
+  cell: [4, 512],
+  x: [-1e6, 1e6],
+  y: [-1e6, 1e6],
+  z: [-1e6, 1e6],
+  speed: [-4, 4],
+  contrast: [0, 8],
+  resolution: [0.125, 2],
+});
+
+const choices = { variant: variants, output: outputs, ramp: ramps };
+
+/** The settings a hash such as "#variant=cellular3D&z=2" describes; what it lacks or gets wrong is left at the default. */
+export function settingsFromHash(hash) {
+  const settings = { ...defaults };
+  const given = new URLSearchParams(hash.replace(/^#/, ''));
+  const ignored = [];
+  for (const [key, text] of given) {
+    if (Object.hasOwn(choices, key) && Object.hasOwn(choices[key], text)) settings[key] = text;
+    else if (typeof defaults[key] === 'boolean' && (text === '0' || text === '1')) settings[key] = text === '1';
+    else if (Object.hasOwn(limits, key) && text.trim() !== '' && Number(text) >= limits[key][0] && Number(text) <= limits[key][1]) settings[key] = Number(text);
+    else ignored.push(key);
+  }
+  // A link that names another function but no jitter gets that function's own default.
+  if (!given.has('jitter')) settings.jitter = variants[settings.variant].defaultJitter;
+  return { settings, ignored };
+}
+
+/** The hash that stores `settings`; numbers are written so they read back exactly. */
+export function hashFromSettings(settings) {
+  const entries = Object.keys(defaults).map((key) => {
+    const value = settings[key];
+    return [key, typeof value === 'boolean' ? (value ? '1' : '0') : String(value)];
+  });
+  return '#' + new URLSearchParams(entries).toString();
+}

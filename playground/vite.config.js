@@ -1,0 +1,18 @@
+// The playground's Vite config: a static site with relative paths, so it works from any
+// folder of any static host, built to dist/playground. Each page is one entry of `pages`.
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { defineConfig } from 'vite';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const pages = { playground: resolve(here, 'index.html') };
+
+export default defineConfig({
+  root: here,
+  base: './',
+  build: {
+    outDir: resolve(here, '../dist/playground'),
+    emptyOutDir: true,
+    rollupOptions: { input: pages },
+  },
+});
