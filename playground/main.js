@@ -28,7 +28,8 @@ if (!gl) {
 }
 
 function start(gl) {
-  const { settings } = settingsFromHash(location.hash);
+  const { settings, ignored } = settingsFromHash(location.hash);
+  if (ignored.length) console.warn(`webgl-cellular playground: left at their defaults, the hash's unknown or out-of-range ${ignored.join(', ')}`);
   const readouts = createReadouts(document.querySelector('#readouts'));
   const snippet = createSnippetPanel(document.querySelector('#snippet'));
   let renderer = null;
@@ -40,9 +41,11 @@ function start(gl) {
   const changed = () => {
     dirty = true;
     controls.refresh();
-    // The hash trails the view a little, so a drag does not write history at every step.
-    clearTimeout(hashTimer);
-    hashTimer = setTimeout(() => history.replaceState(null, '', hashFromSettings(settings)), 100);
+    // The hash trails the view by at most 100 ms, so dragging or playing does not rewrite it every frame.
+    hashTimer ??= setTimeout(() => {
+      hashTimer = null;
+      history.replaceState(null, '', hashFromSettings(settings));
+    }, 100);
   };
 
   const pixelsPerCss = () => devicePixelRatio * settings.resolution;
@@ -104,8 +107,10 @@ function start(gl) {
     },
   });
 
+  // A hash typed or pasted into the address bar: shown, and written back in full.
   addEventListener('hashchange', () => {
     Object.assign(settings, settingsFromHash(location.hash).settings);
+    history.replaceState(null, '', hashFromSettings(settings));
     controls.refresh();
     dirty = true;
   });

@@ -40,7 +40,7 @@ afterAll(async () => {
 });
 
 /** A fresh browser context and page at the playground with `hash`, once its picture is drawn. */
-async function open(hash = '', { width = 640, height = 400, deviceScaleFactor = 1 } = {}) {
+async function open(hash = '', { width = 480, height = 300, deviceScaleFactor = 1 } = {}) {
   const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor });
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
   const page = await context.newPage();
@@ -119,6 +119,23 @@ test('loads with no console error, on a WebGL2 renderer, sized in device pixels'
   await close();
 });
 
+test('without WebGL2, the page says so instead of showing a blank canvas', async () => {
+  const context = await browser.newContext({ viewport: { width: 480, height: 300 } });
+  // A browser that offers no WebGL2: getContext('webgl2') gives null, as the standard says.
+  await context.addInitScript(() => {
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+      return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
+    };
+  });
+  const page = await context.newPage();
+  await page.goto(site.url);
+  await page.waitForFunction(() => document.documentElement.dataset.state === 'no-webgl2');
+  expect(await page.getByRole('alert').textContent()).toMatch(/needs WebGL2/);
+  expect(await page.getByRole('alert').isVisible()).toBe(true);
+  await context.close();
+});
+
 describe.each([
   ['#variant=cellular2D&output=F1&jitter=1&cell=40&x=12.5&y=-3.25&ramp=viridis&contrast=1.4&invert=0', { deviceScaleFactor: 2, width: 320, height: 200 }],
   ['#variant=cellular3D&output=F2-F1&jitter=0.9&cell=56&x=-100&y=40&z=2.75&ramp=magma&contrast=2&invert=1&resolution=0.5', {}],
@@ -156,9 +173,9 @@ test('a control changes the picture and the hash, and that URL reproduces the pi
 test('dragging pans the picture under the pointer', async () => {
   const { page, close } = await open('#cell=50');
   const before = await canvasPixels(page);
-  await page.mouse.move(300, 200);
+  await page.mouse.move(100, 150); // left of the control panel
   await page.mouse.down();
-  await page.mouse.move(360, 170, { steps: 3 });
+  await page.mouse.move(160, 120, { steps: 3 });
   await page.mouse.up();
   // 60 px right and 30 px up the screen: the centre moves 60/50 left and 30/50 down in noise units.
   await page.waitForFunction(() => {
