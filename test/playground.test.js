@@ -298,7 +298,7 @@ test('takes the README screenshot', async () => {
   expect(PNG.sync.read(png).width).toBe(1100);
   mkdirSync(join(root, 'test', 'output'), { recursive: true });
   writeFileSync(join(root, 'test', 'output', 'playground.png'), png);
-  // `npm run screenshots` refreshes the committed copy the README shows.
+  // `npm run screenshot:playground` refreshes the committed copy the README shows.
   if (process.env.CELLULAR_SCREENSHOTS === '1') writeFileSync(join(root, 'playground', 'screenshots', 'playground.png'), png);
   await close();
 }, 30_000);
