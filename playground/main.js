@@ -6,7 +6,7 @@ import { createControls } from './controls.js';
 import { download, exportPNG } from './export-png.js';
 import { listenForGestures } from './gestures.js';
 import { createReadouts } from './readouts.js';
-import { hashFromSettings, limits, settingsFromHash } from './settings.js';
+import { clampToLimits, hashFromSettings, limits, settingsFromHash } from './settings.js';
 import { createSnippetPanel } from './snippet-panel.js';
 import { pan, viewTransform, zoomAbout } from './view.js';
 import './style.css';
@@ -39,6 +39,7 @@ function start(gl) {
   let devicePixels = [Math.round(cssSize[0] * devicePixelRatio), Math.round(cssSize[1] * devicePixelRatio)];
 
   const changed = () => {
+    clampToLimits(settings); // typed numbers may fall outside; the hash would not take them back
     dirty = true;
     controls.refresh();
     // The hash trails the view by at most 100 ms, so dragging or playing does not rewrite it every frame.
@@ -73,8 +74,15 @@ function start(gl) {
       dirty = true;
     },
     exportPNG: async (width, height) => {
-      const blob = await exportPNG(gl, (target) => currentRenderer().render({ ...params(width, height, (width / canvas.width) * pixelsPerCss()), target }), width, height);
-      download(blob, `${settings.variant}-${settings.output}-${width}x${height}.png`);
+      try {
+        const blob = await exportPNG(gl, (target) => currentRenderer().render({ ...params(width, height, (width / canvas.width) * pixelsPerCss()), target }), width, height);
+        download(blob, `${settings.variant}-${settings.output}-${width}x${height}.png`);
+      } catch (error) {
+        // Too large for this GPU, or the context is lost: say so, and carry on.
+        message.textContent = `No PNG: ${error.message}`;
+        message.hidden = false;
+        setTimeout(() => (message.hidden = document.documentElement.dataset.state === 'ready'), 4000);
+      }
     },
   });
 

@@ -32,6 +32,11 @@ export const limits = Object.freeze({
   resolution: [0.125, 2],
 });
 
+/** Brings every number of `settings` into its range, in place. */
+export function clampToLimits(settings) {
+  for (const [key, [min, max]] of Object.entries(limits)) settings[key] = Math.min(Math.max(Number(settings[key]) || 0, min), max);
+}
+
 const choices = { variant: variants, output: outputs, ramp: ramps };
 
 /** The settings a hash such as "#variant=cellular3D&z=2" describes; what it lacks or gets wrong is left at the default. */

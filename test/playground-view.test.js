@@ -2,7 +2,7 @@
 // exactly and rejects what it cannot use; pan and zoom move the noise as the pointer does.
 import { expect, test } from 'vitest';
 import { outputs, ramps, variants } from '../src/index.js';
-import { defaults, hashFromSettings, limits, settingsFromHash } from '../playground/settings.js';
+import { clampToLimits, defaults, hashFromSettings, limits, settingsFromHash } from '../playground/settings.js';
 import { pan, viewTransform, zoomAbout } from '../playground/view.js';
 
 test('a hash reads back as the settings it was written from, numbers exactly', () => {
@@ -47,4 +47,10 @@ test('panning moves the noise with the pointer; zooming keeps the noise under th
   expect(under(zoomed, -120, 55)[0]).toBeCloseTo(under(start, -120, 55)[0], 12);
   expect(under(zoomed, -120, 55)[1]).toBeCloseTo(under(start, -120, 55)[1], 12);
   expect(zoomAbout(start, 1e6, 0, 0, limits.cell).cell).toBe(limits.cell[1]);
+});
+
+test('clamping brings typed numbers back into range and leaves the rest', () => {
+  const settings = { ...defaults, jitter: 3, cell: 1, x: -5e6, contrast: 2 };
+  clampToLimits(settings);
+  expect(settings).toEqual({ ...defaults, jitter: 1, cell: limits.cell[0], x: limits.x[0], contrast: 2 });
 });

@@ -170,7 +170,7 @@ test('a control changes the picture and the hash, and that URL reproduces the pi
   await close();
 }, 30_000);
 
-test('dragging pans the picture under the pointer', async () => {
+test('dragging pans the picture under the pointer, the wheel zooms', async () => {
   const { page, close } = await open('#cell=50');
   const before = await canvasPixels(page);
   await page.mouse.move(100, 150); // left of the control panel
@@ -188,8 +188,34 @@ test('dragging pans the picture under the pointer', async () => {
   const max = maxDifference(before, after, [60, 30]);
   console.log(`drag by (60, 30) px: the moved picture differs from the shifted old one by at most ${max}/255`);
   expect(max).toBeLessThanOrEqual(TOLERANCE);
+
+  // A wheel turn towards the user zooms in, about the pointer.
+  await page.mouse.wheel(0, -200);
+  await page.waitForFunction(() => !location.hash.includes('cell=50&'));
+  const { settings } = settingsFromHash(await page.evaluate(() => location.hash));
+  expect(settings.cell).toBeCloseTo(50 * Math.exp(0.3), 9);
   await close();
 }, 30_000);
+
+test('pinching with two fingers zooms about their midpoint', async () => {
+  const context = await browser.newContext({ viewport: { width: 480, height: 300 }, hasTouch: true });
+  const page = await context.newPage();
+  await page.goto(`${site.url}#cell=40`);
+  await drawn(page);
+  // Real touch input through the DevTools protocol: Chromium turns it into pointer events.
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+  await touch('touchStart', [[100, 150], [160, 150]]);
+  for (let step = 1; step <= 4; step++) await touch('touchMove', [[100 - 10 * step, 150], [160 + 10 * step, 150]]);
+  await touch('touchEnd', []);
+  await page.waitForFunction(() => !location.hash.includes('cell=40&'));
+  const { settings } = settingsFromHash(await page.evaluate(() => location.hash));
+  // Spread from 60 to 140 px about (130, 150), 110 px left of the centre: the noise there stays there.
+  expect(settings.cell).toBeCloseTo((40 * 140) / 60, 9);
+  expect(settings.x - 110 / settings.cell).toBeCloseTo(-110 / 40, 9);
+  expect(settings.y).toBe(0);
+  await context.close();
+});
 
 test('the copied snippet compiles and draws the same picture in a fresh WebGL2 context', async () => {
   const { page, errors, close } = await open('#variant=cellular2x2x2&output=F1&z=0.6&ramp=plasma&cell=36&contrast=1.2');
