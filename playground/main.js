@@ -35,8 +35,6 @@ function start(gl) {
   let renderer = null;
   let dirty = true;
   let hashTimer = null;
-  let cssSize = [canvas.clientWidth, canvas.clientHeight];
-  let devicePixels = [Math.round(cssSize[0] * devicePixelRatio), Math.round(cssSize[1] * devicePixelRatio)];
 
   const changed = () => {
     clampToLimits(settings); // typed numbers may fall outside; the hash would not take them back
@@ -86,10 +84,12 @@ function start(gl) {
     },
   });
 
+  // Checked every frame: a window resize, a browser zoom and a move to a screen of another
+  // devicePixelRatio all change the pixels the canvas covers.
   function resize() {
-    const ratio = settings.resolution;
-    const width = Math.max(1, Math.round(devicePixels[0] * ratio));
-    const height = Math.max(1, Math.round(devicePixels[1] * ratio));
+    const ratio = pixelsPerCss();
+    const width = Math.max(1, Math.round(canvas.clientWidth * ratio));
+    const height = Math.max(1, Math.round(canvas.clientHeight * ratio));
     if (canvas.width !== width || canvas.height !== height) {
       canvas.width = width;
       canvas.height = height;
@@ -97,12 +97,6 @@ function start(gl) {
       dirty = true;
     }
   }
-
-  new ResizeObserver(([entry]) => {
-    cssSize = [entry.contentRect.width, entry.contentRect.height];
-    devicePixels = cssSize.map((side) => Math.round(side * devicePixelRatio));
-    resize();
-  }).observe(canvas);
 
   listenForGestures(canvas, {
     pan: (dx, dy) => {
