@@ -119,6 +119,21 @@ test('loads with no console error, on a WebGL2 renderer, sized in device pixels'
   await close();
 });
 
+test('the throughput readout, after the first draws (SwiftShader compiles a shader on its first draw)', async () => {
+  const { page, errors, close } = await open();
+  for (const variant of Object.keys(variants)) {
+    for (const jitter of [0.7, 0.8, 0.9, 1]) {
+      await page.evaluate((hash) => (location.hash = hash), `#variant=${variant}&jitter=${jitter}&z=0.5`);
+      await drawn(page);
+    }
+    const readout = (await page.locator('#readouts').textContent()).split('\n').at(-1);
+    console.log(`throughput readout, ${variant} on a 480×300 canvas: ${readout}`);
+    expect(Number(/→ ([\d.]+) M samples\/s/.exec(readout)[1])).toBeGreaterThan(0);
+  }
+  expect(errors).toEqual([]);
+  await close();
+}, 60_000);
+
 test('without WebGL2, the page says so instead of showing a blank canvas', async () => {
   const context = await browser.newContext({ viewport: { width: 480, height: 300 } });
   // A browser that offers no WebGL2: getContext('webgl2') gives null, as the standard says.
