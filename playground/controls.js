@@ -58,6 +58,8 @@ export function createControls(settings, actions) {
   output.add({ png: () => actions.exportPNG(exporting.width, exporting.height) }, 'png').name('export PNG');
 
   gui.onChange(actions.changed);
+  // On a phone the panel would hide the picture: it starts folded, a tap on its title opens it.
+  if (innerWidth < 600) gui.close();
 
   return {
     /** Tells the panel the canvas's size in pixels. */
