@@ -40,7 +40,7 @@ afterAll(async () => {
 });
 
 /** A fresh browser context and page at the playground with `hash`, once its picture is drawn. */
-async function open(hash = '', { width = 480, height = 300, deviceScaleFactor = 1 } = {}) {
+async function open(hash = '', { width = 640, height = 360, deviceScaleFactor = 1 } = {}) {
   const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor });
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
   const page = await context.newPage();
@@ -127,7 +127,7 @@ test('the throughput readout, after the first draws (SwiftShader compiles a shad
       await drawn(page);
     }
     const readout = (await page.locator('#readouts').textContent()).split('\n').at(-1);
-    console.log(`throughput readout, ${variant} on a 480×300 canvas: ${readout}`);
+    console.log(`throughput readout, ${variant} on a 640×360 canvas: ${readout}`);
     expect(Number(/→ ([\d.]+) M samples\/s/.exec(readout)[1])).toBeGreaterThan(0);
   }
   expect(errors).toEqual([]);
@@ -206,9 +206,7 @@ test('dragging pans the picture under the pointer, the wheel zooms', async () =>
 
   // A wheel turn towards the user zooms in, about the pointer.
   await page.mouse.wheel(0, -200);
-  await page.waitForFunction(() => !location.hash.includes('cell=50&'));
-  const { settings } = settingsFromHash(await page.evaluate(() => location.hash));
-  expect(settings.cell).toBeCloseTo(50 * Math.exp(0.3), 9);
+  await page.waitForFunction((cell) => Math.abs(new URLSearchParams(location.hash.slice(1)).get('cell') - cell) < 1e-9, 50 * Math.exp(0.3), { timeout: 10_000 });
   await close();
 }, 30_000);
 
@@ -223,10 +221,10 @@ test('pinching with two fingers zooms about their midpoint', async () => {
   await touch('touchStart', [[100, 150], [160, 150]]);
   for (let step = 1; step <= 4; step++) await touch('touchMove', [[100 - 10 * step, 150], [160 + 10 * step, 150]]);
   await touch('touchEnd', []);
-  await page.waitForFunction(() => !location.hash.includes('cell=40&'));
-  const { settings } = settingsFromHash(await page.evaluate(() => location.hash));
   // Spread from 60 to 140 px about (130, 150), 110 px left of the centre: the noise there stays there.
-  expect(settings.cell).toBeCloseTo((40 * 140) / 60, 9);
+  const expected = (40 * 140) / 60;
+  await page.waitForFunction((cell) => Math.abs(new URLSearchParams(location.hash.slice(1)).get('cell') - cell) < 1e-9, expected, { timeout: 10_000 });
+  const { settings } = settingsFromHash(await page.evaluate(() => location.hash));
   expect(settings.x - 110 / settings.cell).toBeCloseTo(-110 / 40, 9);
   expect(settings.y).toBe(0);
   await context.close();
