@@ -13,6 +13,6 @@ export default defineConfig({
   build: {
     outDir: resolve(here, '../dist/playground'),
     emptyOutDir: true,
-    rollupOptions: { input: pages },
+    rolldownOptions: { input: pages },
   },
 });
