@@ -1,6 +1,6 @@
 // The plasma colour ramp: t in [0, 1] to an sRGB colour, dark to light.
-// Colours: matplotlib's plasma (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
-// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Colours: matplotlib's plasma (Stéfan van der Walt, Nathaniel Smith; CC0), read from its
+// 256 entries at t = 0, 1/16, ..., 1 and linearly interpolated between them.
 #include "program/ramp-stops.glsl"
 #ifndef CELLULAR_RAMP_PLASMA_GLSL
 #define CELLULAR_RAMP_PLASMA_GLSL

@@ -444,8 +444,8 @@ vec3 cellularRampGrey(float t) { return vec3(clamp(t, 0.0, 1.0)); }
 #endif
 `,
   "ramp-inferno.glsl": /* glsl */ `// The inferno colour ramp: t in [0, 1] to an sRGB colour, dark to light.
-// Colours: matplotlib's inferno (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
-// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Colours: matplotlib's inferno (Stéfan van der Walt, Nathaniel Smith; CC0), read from its
+// 256 entries at t = 0, 1/16, ..., 1 and linearly interpolated between them.
 // Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
 #ifndef CELLULAR_RAMP_STOPS_GLSL
 #define CELLULAR_RAMP_STOPS_GLSL
@@ -487,8 +487,8 @@ vec3 cellularRampInferno(float t) { return cellularRampStops(cellularInfernoStop
 #endif
 `,
   "ramp-magma.glsl": /* glsl */ `// The magma colour ramp: t in [0, 1] to an sRGB colour, dark to light.
-// Colours: matplotlib's magma (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
-// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Colours: matplotlib's magma (Stéfan van der Walt, Nathaniel Smith; CC0), read from its
+// 256 entries at t = 0, 1/16, ..., 1 and linearly interpolated between them.
 // Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
 #ifndef CELLULAR_RAMP_STOPS_GLSL
 #define CELLULAR_RAMP_STOPS_GLSL
@@ -530,8 +530,8 @@ vec3 cellularRampMagma(float t) { return cellularRampStops(cellularMagmaStops, t
 #endif
 `,
   "ramp-plasma.glsl": /* glsl */ `// The plasma colour ramp: t in [0, 1] to an sRGB colour, dark to light.
-// Colours: matplotlib's plasma (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
-// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Colours: matplotlib's plasma (Stéfan van der Walt, Nathaniel Smith; CC0), read from its
+// 256 entries at t = 0, 1/16, ..., 1 and linearly interpolated between them.
 // Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
 #ifndef CELLULAR_RAMP_STOPS_GLSL
 #define CELLULAR_RAMP_STOPS_GLSL
@@ -587,8 +587,8 @@ vec3 cellularRampStops(vec3 stops[CELLULAR_RAMP_STOPS], float t) {
 #endif
 `,
   "ramp-viridis.glsl": /* glsl */ `// The viridis colour ramp: t in [0, 1] to an sRGB colour, dark to light.
-// Colours: matplotlib's viridis (Stéfan van der Walt, Nathaniel Smith; CC0) at t = 0, 1/16,
-// ..., 1, linearly interpolated; within 7/255 of the 256-entry original.
+// Colours: matplotlib's viridis (Stéfan van der Walt, Nathaniel Smith; CC0), read from its
+// 256 entries at t = 0, 1/16, ..., 1 and linearly interpolated between them.
 // Piecewise-linear colour ramps: 17 evenly spaced stops, t = 0, 1/16, ..., 1.
 #ifndef CELLULAR_RAMP_STOPS_GLSL
 #define CELLULAR_RAMP_STOPS_GLSL
