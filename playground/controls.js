@@ -33,7 +33,8 @@ export function createControls(settings, actions) {
   view.add({ reset: () => Object.assign(settings, { cell: defaults.cell, x: defaults.x, y: defaults.y }) }, 'reset').name('reset view');
 
   const motion = gui.addFolder('Z / time (3D functions)');
-  number(motion, 'z', 'z', 0.01).listen();
+  // z has no useful slider range (it runs on while playing): a number field, draggable.
+  motion.add(settings, 'z').step(0.01).name('z').listen();
   motion.add(settings, 'play').name('play');
   number(motion, 'speed', 'speed (z per second)', 0.01);
   const showMotion = () => motion.show(variants[settings.variant].is3D);
