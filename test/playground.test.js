@@ -185,6 +185,37 @@ test('a control changes the picture and the hash, and that URL reproduces the pi
   await close();
 }, 30_000);
 
+test('a setting that is a uniform reuses the program; one that changes the GLSL builds a new one', async () => {
+  const context = await browser.newContext({ viewport: { width: 640, height: 360 } });
+  await context.addInitScript(() => {
+    const createProgram = WebGL2RenderingContext.prototype.createProgram;
+    window.programsBuilt = 0;
+    WebGL2RenderingContext.prototype.createProgram = function () {
+      window.programsBuilt++;
+      return createProgram.call(this);
+    };
+  });
+  const page = await context.newPage();
+  await page.goto(`${site.url}#ramp=viridis`);
+  await drawn(page);
+  const built = () => page.evaluate(() => window.programsBuilt);
+  expect(await built()).toBe(1);
+  for (const [name, value] of [['jitter', '0.5'], ['contrast', '2'], ['cell size (CSS px)', '90']]) {
+    const field = page.getByRole('textbox', { name, exact: true });
+    await field.fill(value);
+    await field.press('Enter');
+  }
+  await page.getByRole('checkbox', { name: 'invert' }).check();
+  await page.waitForFunction(() => location.hash.includes('invert=1'));
+  await drawn(page);
+  expect(await built()).toBe(1);
+  await page.getByRole('combobox', { name: 'output', exact: true }).selectOption('F2');
+  await page.waitForFunction(() => location.hash.includes('output=F2&'));
+  await drawn(page);
+  expect(await built()).toBe(2);
+  await context.close();
+}, 30_000);
+
 test('dragging pans the picture under the pointer, the wheel zooms', async () => {
   const { page, close } = await open('#cell=50');
   const before = await canvasPixels(page);
