@@ -84,3 +84,10 @@ export const results = Object.freeze({
   cellularGrad2D: freeze(['F1', 'F2', 'gradF1.x', 'gradF1.y', 'gradF2.x', 'gradF2.y'], [...DISTANCES, 'shaded']),
   cellularGrad3D: freeze(['F1', 'F2', 'gradF1.x', 'gradF1.y', 'gradF1.z', 'gradF2.x', 'gradF2.y', 'gradF2.z'], [...DISTANCES, 'shaded']),
 });
+
+/**
+ * The output mappings that can show `variant`'s result, the first being its natural one.
+ * @param {CellularVariant} variant
+ * @returns {readonly CellularOutput[]}
+ */
+export const outputsOf = (variant) => results[variants[variant].returns].outputs;
