@@ -1,7 +1,7 @@
-// The control panel (lil-gui), bound to the settings object itself. Functions, outputs and
-// ramps are listed from the library's tables.
+// The control panel (lil-gui), bound to the settings object itself. Functions, outputs,
+// ramps, metrics and fractal sums are listed from the library's tables.
 import GUI from 'lil-gui';
-import { outputsOf, ramps, variants } from '../src/index.js';
+import { fractals, metrics, outputsOf, ramps, variants } from '../src/index.js';
 import { defaults, limits } from './settings.js';
 import { MAX_EXPORT_SIDE } from './export-png.js';
 
@@ -23,6 +23,7 @@ export function createControls(settings, actions) {
       jitter.updateDisplay();
       showMotion();
       listOutputs();
+      showPattern();
     });
   const jitter = number(noise, 'jitter', 'jitter', 0.01);
   // Only the outputs that can read the function's result: an edge distance has no F2.
@@ -45,6 +46,26 @@ export function createControls(settings, actions) {
   number(motion, 'speed', 'speed (z per second)', 0.01);
   const showMotion = () => motion.show(variants[settings.variant].is3D);
   showMotion();
+
+  // The configurable form of cellular2D and cellular3D: a period per axis, a seed, a metric.
+  const pattern = gui.addFolder('Tiling, seed, metric');
+  pattern.add(settings, 'configurable').name('configurable');
+  pattern.add(settings, 'metric', Object.keys(metrics)).name('metric');
+  number(pattern, 'periodX', 'period x (289: none)', 1);
+  number(pattern, 'periodY', 'period y', 1);
+  const periodZ = number(pattern, 'periodZ', 'period z', 1);
+  number(pattern, 'seed', 'seed', 1);
+  const showPattern = () => {
+    pattern.show(Boolean(variants[settings.variant].configurable));
+    periodZ.show(variants[settings.variant].is3D);
+  };
+  showPattern();
+
+  const sum = gui.addFolder('Fractal sum');
+  sum.add(settings, 'fractal', ['none', ...Object.keys(fractals)]).name('sum');
+  number(sum, 'octaves', 'octaves', 1);
+  number(sum, 'lacunarity', 'lacunarity', 0.01);
+  number(sum, 'gain', 'gain', 0.01);
 
   const colour = gui.addFolder('Colour');
   colour.add(settings, 'ramp', Object.keys(ramps)).name('ramp');
@@ -79,6 +100,7 @@ export function createControls(settings, actions) {
       listOutputs();
       gui.controllersRecursive().forEach((controller) => controller.updateDisplay());
       showMotion();
+      showPattern();
     },
   };
 }

@@ -1,8 +1,10 @@
 // The playground: one canvas that shows the settings' view, redrawn on the frame after
-// anything changes. The program is rebuilt only when the function, output or ramp changes
-// (they change the GLSL); every other setting is a uniform.
+// anything changes. The program is rebuilt only when the function, output, ramp, metric,
+// fractal sum or configurable form changes (they change the GLSL); every other setting is a
+// uniform.
 import { createCellularRenderer, variants } from '../src/index.js';
 import { createControls } from './controls.js';
+import { featureParams, featuresOf } from './features.js';
 import { download, exportPNG } from './export-png.js';
 import { listenForGestures } from './gestures.js';
 import { createReadouts } from './readouts.js';
@@ -54,14 +56,18 @@ function start(gl) {
     z: settings.z,
     contrast: settings.contrast,
     invert: settings.invert,
+    ...featureParams(settings),
   });
 
-  /** The renderer of the current function, output and ramp, built when they change. */
+  /** The renderer of the current function, output, ramp and features, built when they change. */
+  let built = '';
   function currentRenderer() {
     const { variant, output, ramp } = settings;
-    if (renderer && renderer.variant === variant && renderer.output === output && renderer.ramp === ramp) return renderer;
+    const options = { variant, output, ramp, ...featuresOf(settings) };
+    if (renderer && built === JSON.stringify(options)) return renderer;
     renderer?.dispose();
-    renderer = createCellularRenderer(gl, { variant, output, ramp });
+    renderer = createCellularRenderer(gl, options);
+    built = JSON.stringify(options);
     return renderer;
   }
 
@@ -148,7 +154,7 @@ function start(gl) {
       const drawing = currentRenderer(); // built outside the timing: compiling is not drawing
       readouts.measure(() => drawing.render(view), canvas.width, canvas.height, now);
       canvas.dataset.drawn = hashFromSettings(settings); // what the canvas shows, for the browser tests
-      if (snippet.open) snippet.update({ ...settings, ...view }, canvas.width, canvas.height);
+      if (snippet.open) snippet.update({ ...settings, ...view, ...featuresOf(settings) }, canvas.width, canvas.height);
     }
     readouts.poll(canvas.width, canvas.height, now);
   });

@@ -1,7 +1,7 @@
 // The playground's settings: one plain object that the controls edit, the view draws and
 // the URL hash stores. Choices come from the library's tables, so new functions, outputs
 // and ramps appear here by themselves.
-import { outputs, outputsOf, ramps, variants } from '../src/index.js';
+import { fractals, metrics, outputs, outputsOf, ramps, variants } from '../src/index.js';
 
 /** The view a fresh page shows. */
 export const defaults = Object.freeze({
@@ -18,6 +18,16 @@ export const defaults = Object.freeze({
   contrast: 1,
   invert: false,
   resolution: 1, // canvas pixels per device pixel
+  configurable: false, // cellular2D and cellular3D only: their tiling, seeded, metric form
+  metric: 'euclidean',
+  periodX: 289, // 289: untiled
+  periodY: 289,
+  periodZ: 289,
+  seed: 0,
+  fractal: 'none',
+  octaves: 4,
+  lacunarity: 2,
+  gain: 0.5,
 });
 
 /** The allowed range of each number: [min, max]. */
@@ -30,14 +40,25 @@ export const limits = Object.freeze({
   speed: [-4, 4],
   contrast: [0, 8],
   resolution: [0.125, 2],
+  periodX: [1, 289],
+  periodY: [1, 289],
+  periodZ: [1, 289],
+  seed: [0, 16],
+  octaves: [1, 12],
+  lacunarity: [1, 4],
+  gain: [0.05, 1.5],
 });
+
+/** The numbers the renderer takes as integers. */
+const integers = ['periodX', 'periodY', 'periodZ', 'seed', 'octaves'];
 
 /** Brings every number of `settings` into its range, in place. */
 export function clampToLimits(settings) {
   for (const [key, [min, max]] of Object.entries(limits)) settings[key] = Math.min(Math.max(Number(settings[key]) || 0, min), max);
+  for (const key of integers) settings[key] = Math.round(settings[key]);
 }
 
-const choices = { variant: variants, output: outputs, ramp: ramps };
+const choices = { variant: variants, output: outputs, ramp: ramps, metric: metrics, fractal: { none: null, ...fractals } };
 
 /** The settings a hash such as "#variant=cellular3D&z=2" describes; what it lacks or gets wrong is left at the default. */
 export function settingsFromHash(hash) {
@@ -47,7 +68,7 @@ export function settingsFromHash(hash) {
   for (const [key, text] of given) {
     if (Object.hasOwn(choices, key) && Object.hasOwn(choices[key], text)) settings[key] = text;
     else if (typeof defaults[key] === 'boolean' && (text === '0' || text === '1')) settings[key] = text === '1';
-    else if (Object.hasOwn(limits, key) && text.trim() !== '' && Number(text) >= limits[key][0] && Number(text) <= limits[key][1]) settings[key] = Number(text);
+    else if (Object.hasOwn(limits, key) && text.trim() !== '' && Number(text) >= limits[key][0] && Number(text) <= limits[key][1] && (!integers.includes(key) || Number.isInteger(Number(text)))) settings[key] = Number(text);
     else ignored.push(key);
   }
   // A link that names another function but no jitter gets that function's own default.

@@ -12,6 +12,7 @@ import * as cpu from '../src/cpu/index.js';
 import { variants } from '../src/index.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import { settingsFromHash } from '../playground/settings.js';
+import { featureParams, featuresOf } from '../playground/features.js';
 import { viewTransform } from '../playground/view.js';
 import { colorBytes } from './color-reference.js';
 import { serveStatic } from './static-server.js';
@@ -82,6 +83,19 @@ function maxDifference(a, b, shift = [0, 0]) {
   return max;
 }
 
+/** The CPU value the playground shows at `point`: the function (or its configurable form), or a fractal sum of it. */
+function valueAt(settings, point) {
+  const { configurable, metric, fractal } = featuresOf(settings);
+  const { period, seed, octaves, lacunarity, gain } = featureParams(settings);
+  const is3D = variants[settings.variant].is3D;
+  const F = configurable
+    ? (...p) => (is3D ? cpu.cellularPeriodic3D : cpu.cellularPeriodic2D)(...p, settings.jitter, { period, seed, metric })
+    : (...p) => cpu[settings.variant](...p, settings.jitter);
+  const value = (...p) => OUTPUTS[settings.output](F(...p));
+  if (!fractal) return value(...point);
+  return (fractal === 'fbm' ? cpu.cellularFbm : cpu.cellularRidged)(value, point, { octaves, lacunarity, gain });
+}
+
 /** Compares a grid of the canvas's pixels with the CPU reference; returns [points, max difference]. */
 async function compareWithCPU(page, picture) {
   const { settings } = settingsFromHash(await page.evaluate(() => location.hash));
@@ -93,8 +107,7 @@ async function compareWithCPU(page, picture) {
   for (let j = 1; j < picture.height; j += 7) {
     for (let i = 2; i < picture.width; i += 5) {
       const xy = [at(i, 0), at(j, 1)];
-      const F = cpu[settings.variant](...xy, ...(variants[settings.variant].is3D ? [f32(settings.z)] : []), settings.jitter);
-      const expected = colorBytes(OUTPUTS[settings.output](F), settings);
+      const expected = colorBytes(valueAt(settings, [...xy, ...(variants[settings.variant].is3D ? [f32(settings.z)] : [])]), settings);
       const n = 4 * (j * picture.width + i);
       for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(picture.data[n + c] - expected[c]));
       points++;
@@ -154,6 +167,8 @@ test('without WebGL2, the page says so instead of showing a blank canvas', async
 describe.each([
   ['#variant=cellular2D&output=F1&jitter=1&cell=40&x=12.5&y=-3.25&ramp=viridis&contrast=1.4&invert=0', { deviceScaleFactor: 2, width: 320, height: 200 }],
   ['#variant=cellular3D&output=F2-F1&jitter=0.9&cell=56&x=-100&y=40&z=2.75&ramp=magma&contrast=2&invert=1&resolution=0.5', {}],
+  ['#variant=cellular2D&output=F2-F1&cell=40&x=3&y=-2&ramp=inferno&configurable=1&metric=manhattan&periodX=5&periodY=3&seed=4&fractal=ridged&octaves=3&lacunarity=2&gain=0.6', {}],
+  ['#variant=cellular3D&output=F1&cell=48&z=0.75&ramp=plasma&configurable=1&metric=chebyshev&periodX=4&periodY=6&periodZ=2&seed=11', {}],
 ])('the picture of %s', (hash, screen) => {
   test('equals the CPU reference through the same mapping and ramp', async () => {
     const { page, errors, close } = await open(hash, screen);
