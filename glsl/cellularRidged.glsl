@@ -7,8 +7,8 @@
 // weights it by gain^k; the sum is divided by the sum of the weights. With the basis F2 - F1
 // the ridges are the cell edges; with F1, peaks at the feature points. The basis is
 // CELLULAR_FRACTAL_2D / CELLULAR_FRACTAL_3D(P, jitter) (see cellular-fractal.glsl).
-// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12); lacunarity: typically 2; gain: typically
-// 0.5. An integer lacunarity keeps a periodic basis periodic with the same period.
+// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12; fewer than 1 sums one); lacunarity: about 2;
+// gain: about 0.5. An integer lacunarity keeps a periodic basis periodic, same period.
 // Returns a value in [0, 1]: 1 only where every octave sits on a ridge.
 // Cost: octaves times the basis.
 #include "cellular-fractal.glsl"

@@ -1781,8 +1781,8 @@ export const cellularFbm = /* glsl */ `// webgl-cellular: cellularFbm, a fractal
 // Octave k is the basis value at P * lacunarity^k, weighted by gain^k; the sum is divided
 // by the sum of the weights. The basis is CELLULAR_FRACTAL_2D / CELLULAR_FRACTAL_3D(P,
 // jitter) (see cellular-fractal.glsl; F1 of cellular2D / cellular3D by default).
-// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12); lacunarity: typically 2; gain: typically
-// 0.5. An integer lacunarity keeps a periodic basis periodic with the same period.
+// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12; fewer than 1 sums one); lacunarity: about 2;
+// gain: about 0.5. An integer lacunarity keeps a periodic basis periodic, same period.
 // Returns a weighted mean of basis values, so it lies in the basis's own range ([0, about
 // 1.3] for the default F1 of cellular2D) and does not drift as octaves are added.
 // Cost: octaves times the basis.
@@ -2401,8 +2401,8 @@ export const cellularRidged = /* glsl */ `// webgl-cellular: cellularRidged, a r
 // weights it by gain^k; the sum is divided by the sum of the weights. With the basis F2 - F1
 // the ridges are the cell edges; with F1, peaks at the feature points. The basis is
 // CELLULAR_FRACTAL_2D / CELLULAR_FRACTAL_3D(P, jitter) (see cellular-fractal.glsl).
-// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12); lacunarity: typically 2; gain: typically
-// 0.5. An integer lacunarity keeps a periodic basis periodic with the same period.
+// octaves: 1 to CELLULAR_FRACTAL_MAX_OCTAVES (12; fewer than 1 sums one); lacunarity: about 2;
+// gain: about 0.5. An integer lacunarity keeps a periodic basis periodic, same period.
 // Returns a value in [0, 1]: 1 only where every octave sits on a ridge.
 // Cost: octaves times the basis.
 // webgl-cellular: the octave loop shared by cellularFbm and cellularRidged.
