@@ -56,7 +56,7 @@ function write(name, rows) {
     }),
   );
   mkdirSync(outDir, { recursive: true });
-  writeFileSync(outDir + name, PNG.sync.write(png));
+  writeFileSync(outDir + name, PNG.sync.write(png, { colorType: 0 })); // grey: a quarter of the bytes
   console.log(`wrote bench/images/${name} (${width}×${height})`);
 }
 
