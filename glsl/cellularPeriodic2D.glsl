@@ -23,6 +23,8 @@
 // Accuracy: Euclidean as cellular2D. Chebyshev F1 is exact: a point two cells away is more
 // than 1 + 1/14 away on one axis, the point of P's own cell at most 13/14 on each.
 // Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
+// fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"

@@ -18,6 +18,8 @@
 // Cost: cellular3D plus three permutations (the seed) and the wraps of P's indices.
 // Accuracy: Euclidean as cellular3D. Chebyshev F1 is exact (as in cellularPeriodic2D).
 // Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
+// fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"

@@ -2042,6 +2042,8 @@ export const cellularPeriodic2D = /* glsl */ `// webgl-cellular: cellularPeriodi
 // Accuracy: Euclidean as cellular2D. Chebyshev F1 is exact: a point two cells away is more
 // than 1 + 1/14 away on one axis, the point of P's own cell at most 13/14 on each.
 // Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
+// fewer bits as |P| grows.
 // webgl-cellular: permutation-polynomial hash shared by the cellular functions.
 // Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
 //
@@ -2221,6 +2223,8 @@ export const cellularPeriodic3D = /* glsl */ `// webgl-cellular: cellularPeriodi
 // Cost: cellular3D plus three permutations (the seed) and the wraps of P's indices.
 // Accuracy: Euclidean as cellular3D. Chebyshev F1 is exact (as in cellularPeriodic2D).
 // Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
+// fewer bits as |P| grows.
 // webgl-cellular: permutation-polynomial hash shared by the cellular functions.
 // Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
 //
