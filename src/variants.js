@@ -2,7 +2,7 @@
 // default jitter, and the output mappings a view can show.
 import * as glsl from './generated/glsl.js';
 
-/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2'} CellularVariant */
+/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2' | 'cellular2x2Exact' | 'cellular2x2x2Exact'} CellularVariant */
 /** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2'} CellularOutput */
 
 /** Every cellular function: its GLSL source, whether it takes a vec3, its default jitter. */
@@ -11,6 +11,9 @@ export const variants = Object.freeze({
   cellular2x2: Object.freeze({ source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8 }),
   cellular3D: Object.freeze({ source: glsl.cellular3D, is3D: true, defaultJitter: 1 }),
   cellular2x2x2: Object.freeze({ source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8 }),
+  // The largest jitters at which these 2x2 and 2x2x2 searches still find the exact F1.
+  cellular2x2Exact: Object.freeze({ source: glsl.cellular2x2Exact, is3D: false, defaultJitter: 7 / 12 }),
+  cellular2x2x2Exact: Object.freeze({ source: glsl.cellular2x2x2Exact, is3D: true, defaultJitter: 42 / 107 }),
 });
 
 /** Output mappings, each the name of its GLSL function in glsl/program/outputs.glsl. */

@@ -49,8 +49,33 @@ export function cellular2x2x2(x, y, z, jitter = 0.8) {
   return search3D(x, y, z, jitter, 0, 0, 1);
 }
 
-const LAYOUTS_2D = { cellular2D: centredOffset2D, cellular2x2: shiftedOffset2D };
-const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0 };
+/**
+ * cellular2x2Exact on the CPU: cellular2D's feature points over the 2x2 block picked by
+ * P's quadrant; F1 is exact for jitter <= 7/12.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=7/12] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular2x2Exact(x, y, jitter = 7 / 12) {
+  return search2D(x, y, jitter, centredOffset2D, 0, 1, true);
+}
+
+/**
+ * cellular2x2x2Exact on the CPU: cellular3D's feature points over the 2x2x2 block picked
+ * by P's octant; F1 is exact for jitter <= 42/107.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=42/107] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular2x2x2Exact(x, y, z, jitter = 42 / 107) {
+  return search3D(x, y, z, jitter, 0.5, 0, 1, true);
+}
+
+const LAYOUTS_2D = { cellular2D: centredOffset2D, cellular2x2: shiftedOffset2D, cellular2x2Exact: centredOffset2D };
+const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0, cellular2x2x2Exact: 0.5 };
 
 function unknownLayout(layout, allowed) {
   return new Error(`webgl-cellular: unknown layout ${JSON.stringify(layout)}; use one of ${Object.keys(allowed).join(', ')}`);
@@ -62,7 +87,7 @@ function unknownLayout(layout, allowed) {
  * @param {number} x
  * @param {number} y
  * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular2D' | 'cellular2x2'} [layout='cellular2D'] whose feature points to use
+ * @param {'cellular2D' | 'cellular2x2' | 'cellular2x2Exact'} [layout='cellular2D'] whose feature points to use
  * @returns {[number, number]} [F1, F2]
  */
 export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
@@ -77,7 +102,7 @@ export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
  * @param {number} y
  * @param {number} z
  * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular3D' | 'cellular2x2x2'} [layout='cellular3D'] whose feature points to use
+ * @param {'cellular3D' | 'cellular2x2x2' | 'cellular2x2x2Exact'} [layout='cellular3D'] whose feature points to use
  * @returns {[number, number]} [F1, F2]
  */
 export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {

@@ -8,9 +8,10 @@ const offset = new Float64Array(3);
 
 /**
  * F1 and F2 of the 2D feature points of cells i, j in [from, to] around P's cell, with
- * anchors at the cell centres and offsets from `offsetOf`.
+ * anchors at the cell centres and offsets from `offsetOf`. With `quadrant`, the range
+ * moves down by one on each axis where P is in the lower half of its cell.
  */
-export function search2D(x, y, jitter, offsetOf, from, to) {
+export function search2D(x, y, jitter, offsetOf, from, to, quadrant = false) {
   x = f32(x);
   y = f32(y);
   jitter = f32(jitter);
@@ -18,12 +19,14 @@ export function search2D(x, y, jitter, offsetOf, from, to) {
   const piy = mod289(Math.floor(y));
   const pfx = fract(x);
   const pfy = fract(y);
+  const sx = quadrant && pfx < 0.5 ? -1 : 0;
+  const sy = quadrant && pfy < 0.5 ? -1 : 0;
   let f1 = Infinity;
   let f2 = Infinity;
-  for (let i = from; i <= to; i++) {
+  for (let i = from + sx; i <= to + sx; i++) {
     const hx = permute(f32(pix + i));
     const cx = f32(pfx - (i + 0.5));
-    for (let j = from; j <= to; j++) {
+    for (let j = from + sy; j <= to + sy; j++) {
       offsetOf(permute(f32(f32(hx + piy) + j)), offset);
       const dx = f32(cx + f32(jitter * offset[0]));
       const dy = f32(f32(pfy - (j + 0.5)) + f32(jitter * offset[1]));
@@ -39,9 +42,10 @@ export function search2D(x, y, jitter, offsetOf, from, to) {
 
 /**
  * F1 and F2 of the 3D feature points of cells i, j, k in [from, to] around P, with
- * anchors at `anchor` (0.5: cube centres, 0: lower corners) inside each cube.
+ * anchors at `anchor` (0.5: cube centres, 0: lower corners) inside each cube. With
+ * `quadrant`, the range moves down by one on each axis where P is below its anchor.
  */
-export function search3D(x, y, z, jitter, anchor, from, to) {
+export function search3D(x, y, z, jitter, anchor, from, to, quadrant = false) {
   x = f32(x);
   y = f32(y);
   z = f32(z);
@@ -52,15 +56,18 @@ export function search3D(x, y, z, jitter, anchor, from, to) {
   const px = f32(fract(x) - anchor);
   const py = f32(fract(y) - anchor);
   const pz = f32(fract(z) - anchor);
+  const sx = quadrant && px < 0 ? -1 : 0;
+  const sy = quadrant && py < 0 ? -1 : 0;
+  const sz = quadrant && pz < 0 ? -1 : 0;
   let f1 = Infinity;
   let f2 = Infinity;
-  for (let i = from; i <= to; i++) {
+  for (let i = from + sx; i <= to + sx; i++) {
     const hx = permute(f32(pix + i));
     const cx = f32(px - i);
-    for (let j = from; j <= to; j++) {
+    for (let j = from + sy; j <= to + sy; j++) {
       const hxy = permute(f32(f32(hx + piy) + j));
       const cy = f32(py - j);
-      for (let k = from; k <= to; k++) {
+      for (let k = from + sz; k <= to + sz; k++) {
         offset3D(permute(f32(f32(hxy + piz) + k)), offset);
         const dx = f32(cx + f32(jitter * offset[0]));
         const dy = f32(cy + f32(jitter * offset[1]));

@@ -198,6 +198,110 @@ vec2 cellular2x2(vec2 P) { return cellular2x2(P, 0.8); }
 #endif
 `;
 
+/** GLSL source of `cellular2x2Exact`, self-contained (helpers included, include-guarded). */
+export const cellular2x2Exact = /* glsl */ `// webgl-cellular: cellular2x2Exact, 2D cellular noise over a 2x2 search whose F1 is exact.
+// Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
+// bound: webgl-cellular. Written anew here.
+//
+//   vec2 cellular2x2Exact(vec2 P)                 jitter 7/12, the largest with exact F1
+//   vec2 cellular2x2Exact(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the 4 cells whose centres surround P: cellular2D's feature points
+// (within jitter * 3/7 of each cell's centre), searched in the 2x2 block picked by the quadrant
+// of its cell that P lies in. Cost: 4 feature points, as cellular2x2.
+// Accuracy: F1 equals cellular2D's F1 for every jitter <= 7/12; F2 is approximate. Above 7/12
+// F1 can be wrong, rarely. Why: let r = jitter * 3/7 bound each point's offset per axis, and
+// put the block's centres at 0 and 1 on each axis, so P is in [0, 1]^2. A cell outside the
+// block lies beyond it on some axis, say x <= -1; compare it with the block cell at x = 0 in
+// the row nearest P (|dy| = t <= 1/2). Its squared distance exceeds that block cell's by at
+// least (1 + Px - r)^2 - (Px + r)^2 >= 1 - 2r along x, and falls short by at most
+// (t + r)^2 - max(t - r, 0)^2 <= 2r along y. So nothing outside is nearer when 1 - 2r >= 2r,
+// that is r <= 1/4 and jitter <= 7/12. The bound is tight: at P = (0, 1/2) with the points
+// pushed apart, the outside point ties at r = 1/4.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2X2_EXACT_GLSL
+#define CELLULAR_2X2_EXACT_GLSL
+
+vec2 cellular2x2Exact(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  // The block starts one cell down on each axis where P is in its cell's lower half.
+  vec2 first = step(0.5, Pf) - 1.0;
+  // Lanes are the block's cells (0,0), (1,0), (0,1), (1,1), as offsets from P's cell.
+  vec4 i = first.x + vec4(0.0, 1.0, 0.0, 1.0);
+  vec4 j = first.y + vec4(0.0, 0.0, 1.0, 1.0);
+  vec4 h = cellularPermute(cellularPermute(Pi.x + i) + Pi.y + j);
+  vec4 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec4 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec4 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec4 dy = Pf.y - (j + 0.5) + jitter * oy;
+  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+}
+
+vec2 cellular2x2Exact(vec2 P) { return cellular2x2Exact(P, 7.0 / 12.0); }
+
+#endif
+`;
+
 /** GLSL source of `cellular2x2x2`, self-contained (helpers included, include-guarded). */
 export const cellular2x2x2 = /* glsl */ `// webgl-cellular: cellular2x2x2, fast 3D cellular (Worley) noise over a 2x2x2 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
@@ -297,6 +401,119 @@ vec2 cellular2x2x2(vec3 P, float jitter) {
 }
 
 vec2 cellular2x2x2(vec3 P) { return cellular2x2x2(P, 0.8); }
+
+#endif
+`;
+
+/** GLSL source of `cellular2x2x2Exact`, self-contained (helpers included, include-guarded). */
+export const cellular2x2x2Exact = /* glsl */ `// webgl-cellular: cellular2x2x2Exact, 3D cellular noise over a 2x2x2 search whose F1 is exact.
+// Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
+// bound: webgl-cellular. Written anew here.
+//
+//   vec2 cellular2x2x2Exact(vec3 P)                 jitter 42/107, the largest with exact F1
+//   vec2 cellular2x2x2Exact(vec3 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the 8 cubes whose centres surround P: cellular3D's feature points
+// (offsets within jitter * (3/7, 3/7, 5/12) of each cube's centre), searched in the 2x2x2
+// block picked by the octant of its cube that P lies in. Cost: 8 feature points, as
+// cellular2x2x2.
+// Accuracy: F1 equals cellular3D's F1 for every jitter <= 42/107 (about 0.39); F2 is
+// approximate. Why: let the offsets be bounded by rx, ry, rz per axis and put the block's
+// centres at 0 and 1 on each axis. A cube outside the block lies beyond it on some axis,
+// say x <= -1; compare it with the block cube at x = 0 nearest P on y and z. Its squared
+// distance exceeds that cube's by at least 1 - 2rx along x and falls short by at most 2ry
+// along y and 2rz along z (as in cellular2x2Exact). So F1 is exact when
+// rx + ry + rz <= 1/2: jitter * (3/7 + 3/7 + 5/12) <= 1/2, jitter <= 42/107. Tight, as in 2D.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2X2X2_EXACT_GLSL
+#define CELLULAR_2X2X2_EXACT_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// layer of block cubes at z offset k; i, j are the lanes' x and y offsets, hxy their hash.
+vec4 cellular2x2x2ExactLayer(vec3 Pc, vec4 hxy, vec4 i, vec4 j, float Piz, float k, float jitter) {
+  vec4 h = cellularPermute(hxy + Piz + k);
+  vec4 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec4 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec4 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec4 dx = Pc.x - i + jitter * ox;
+  vec4 dy = Pc.y - j + jitter * oy;
+  vec4 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular2x2x2Exact(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  // The block starts one cube down on each axis where P is below its cube's centre.
+  vec3 first = step(0.0, Pc) - 1.0;
+  vec4 i = first.x + vec4(0.0, 1.0, 0.0, 1.0);
+  vec4 j = first.y + vec4(0.0, 0.0, 1.0, 1.0);
+  vec4 hxy = cellularPermute(cellularPermute(Pi.x + i) + Pi.y + j);
+  vec4 near = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z, jitter);
+  vec4 far = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z + 1.0, jitter);
+  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+}
+
+vec2 cellular2x2x2Exact(vec3 P) { return cellular2x2x2Exact(P, 42.0 / 107.0); }
 
 #endif
 `;

@@ -1,0 +1,44 @@
+// webgl-cellular: cellular2x2Exact, 2D cellular noise over a 2x2 search whose F1 is exact.
+// Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
+// bound: webgl-cellular. Written anew here.
+//
+//   vec2 cellular2x2Exact(vec2 P)                 jitter 7/12, the largest with exact F1
+//   vec2 cellular2x2Exact(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the 4 cells whose centres surround P: cellular2D's feature points
+// (within jitter * 3/7 of each cell's centre), searched in the 2x2 block picked by the quadrant
+// of its cell that P lies in. Cost: 4 feature points, as cellular2x2.
+// Accuracy: F1 equals cellular2D's F1 for every jitter <= 7/12; F2 is approximate. Above 7/12
+// F1 can be wrong, rarely. Why: let r = jitter * 3/7 bound each point's offset per axis, and
+// put the block's centres at 0 and 1 on each axis, so P is in [0, 1]^2. A cell outside the
+// block lies beyond it on some axis, say x <= -1; compare it with the block cell at x = 0 in
+// the row nearest P (|dy| = t <= 1/2). Its squared distance exceeds that block cell's by at
+// least (1 + Px - r)^2 - (Px + r)^2 >= 1 - 2r along x, and falls short by at most
+// (t + r)^2 - max(t - r, 0)^2 <= 2r along y. So nothing outside is nearer when 1 - 2r >= 2r,
+// that is r <= 1/4 and jitter <= 7/12. The bound is tight: at P = (0, 1/2) with the points
+// pushed apart, the outside point ties at r = 1/4.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+#include "cellular-hash.glsl"
+#include "cellular-sort.glsl"
+#ifndef CELLULAR_2X2_EXACT_GLSL
+#define CELLULAR_2X2_EXACT_GLSL
+
+vec2 cellular2x2Exact(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  // The block starts one cell down on each axis where P is in its cell's lower half.
+  vec2 first = step(0.5, Pf) - 1.0;
+  // Lanes are the block's cells (0,0), (1,0), (0,1), (1,1), as offsets from P's cell.
+  vec4 i = first.x + vec4(0.0, 1.0, 0.0, 1.0);
+  vec4 j = first.y + vec4(0.0, 0.0, 1.0, 1.0);
+  vec4 h = cellularPermute(cellularPermute(Pi.x + i) + Pi.y + j);
+  vec4 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec4 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec4 dx = Pf.x - (i + 0.5) + jitter * ox;
+  vec4 dy = Pf.y - (j + 0.5) + jitter * oy;
+  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+}
+
+vec2 cellular2x2Exact(vec2 P) { return cellular2x2Exact(P, 7.0 / 12.0); }
+
+#endif

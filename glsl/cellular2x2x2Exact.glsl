@@ -1,0 +1,53 @@
+// webgl-cellular: cellular2x2x2Exact, 3D cellular noise over a 2x2x2 search whose F1 is exact.
+// Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
+// bound: webgl-cellular. Written anew here.
+//
+//   vec2 cellular2x2x2Exact(vec3 P)                 jitter 42/107, the largest with exact F1
+//   vec2 cellular2x2x2Exact(vec3 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the 8 cubes whose centres surround P: cellular3D's feature points
+// (offsets within jitter * (3/7, 3/7, 5/12) of each cube's centre), searched in the 2x2x2
+// block picked by the octant of its cube that P lies in. Cost: 8 feature points, as
+// cellular2x2x2.
+// Accuracy: F1 equals cellular3D's F1 for every jitter <= 42/107 (about 0.39); F2 is
+// approximate. Why: let the offsets be bounded by rx, ry, rz per axis and put the block's
+// centres at 0 and 1 on each axis. A cube outside the block lies beyond it on some axis,
+// say x <= -1; compare it with the block cube at x = 0 nearest P on y and z. Its squared
+// distance exceeds that cube's by at least 1 - 2rx along x and falls short by at most 2ry
+// along y and 2rz along z (as in cellular2x2Exact). So F1 is exact when
+// rx + ry + rz <= 1/2: jitter * (3/7 + 3/7 + 5/12) <= 1/2, jitter <= 42/107. Tight, as in 2D.
+// Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
+#include "cellular-hash.glsl"
+#include "cellular-sort.glsl"
+#ifndef CELLULAR_2X2X2_EXACT_GLSL
+#define CELLULAR_2X2X2_EXACT_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// layer of block cubes at z offset k; i, j are the lanes' x and y offsets, hxy their hash.
+vec4 cellular2x2x2ExactLayer(vec3 Pc, vec4 hxy, vec4 i, vec4 j, float Piz, float k, float jitter) {
+  vec4 h = cellularPermute(hxy + Piz + k);
+  vec4 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+  vec4 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+  vec4 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec4 dx = Pc.x - i + jitter * ox;
+  vec4 dy = Pc.y - j + jitter * oy;
+  vec4 dz = Pc.z - k + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular2x2x2Exact(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  // The block starts one cube down on each axis where P is below its cube's centre.
+  vec3 first = step(0.0, Pc) - 1.0;
+  vec4 i = first.x + vec4(0.0, 1.0, 0.0, 1.0);
+  vec4 j = first.y + vec4(0.0, 0.0, 1.0, 1.0);
+  vec4 hxy = cellularPermute(cellularPermute(Pi.x + i) + Pi.y + j);
+  vec4 near = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z, jitter);
+  vec4 far = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z + 1.0, jitter);
+  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+}
+
+vec2 cellular2x2x2Exact(vec3 P) { return cellular2x2x2Exact(P, 42.0 / 107.0); }
+
+#endif
