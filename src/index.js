@@ -2,6 +2,7 @@
 // helpers that build WebGL2 programs around them. The CPU reference is webgl-cellular/cpu.
 export { cellular2D, cellular2x2, cellular3D, cellular2x2x2 } from './generated/glsl.js';
 export { cellular2x2Exact, cellular2x2x2Exact } from './generated/glsl.js';
+export { cellular2DInt, cellular2x2Int, cellular3DInt, cellular2x2x2Int, cellular2x2ExactInt, cellular2x2x2ExactInt } from './generated/glsl.js';
 export { variants, outputs } from './variants.js';
 export { CellularError } from './checks.js';
 export { createProgramFromSources } from './webgl/program.js';

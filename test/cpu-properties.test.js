@@ -28,7 +28,7 @@ describe.each(Object.keys(variants))('%s', (variant) => {
     }
   });
 
-  test('repeats with period 289 on every axis', () => {
+  test.skipIf(variants[variant].integerHash)('repeats with period 289 on every axis', () => {
     // Points on a 1/64 grid with |P| < 2^12 are exact in float32 before and after the shift.
     const next = random(5);
     for (let n = 0; n < 3000; n++) {

@@ -30,7 +30,8 @@ describe.each(names)('%s', (name) => {
     }
   });
 
-  test('compiles as GLSL ES 1.00 in a WebGL1 context', () => {
+  // The integer-hash family needs uint arithmetic: GLSL ES 3.00, WebGL2 only.
+  test.skipIf(variants[name]?.integerHash)('compiles as GLSL ES 1.00 in a WebGL1 context', () => {
     const gl = webgl1();
     const fragment = `precision highp float;\n${source}\nvoid main() { gl_FragColor = vec4(0.0); }\n`;
     const shader = gl.createShader(gl.FRAGMENT_SHADER);

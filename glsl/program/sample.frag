@@ -1,18 +1,36 @@
 // Evaluates one cellular function at points read from an RGBA32F texture, one texel per
 // fragment, and writes vec4(F1, F2, 0, 1). The points reach the function bit for bit, so
 // the GPU and the CPU reference see the same float32 inputs. The JS helper defines
-// CELLULAR_FUNCTION and, for a vec3 function, CELLULAR_3D.
+// CELLULAR_FUNCTION and, for a vec3 function, CELLULAR_3D. With CELLULAR_CELLS the points
+// are fractions, for the entry points that take (ivecN cell, vecN fraction), and two more
+// RGBA32F textures hold each int cell as high * 65536 + low: both parts are integers
+// below 2^24, so float32 carries them exactly (WebGL can't upload an int texture from JS
+// in every implementation; headless-gl takes no Int32Array).
 uniform highp sampler2D u_points;
+#ifdef CELLULAR_CELLS
+uniform highp sampler2D u_cellHigh;
+uniform highp sampler2D u_cellLow;
+#endif
 uniform float u_jitter;
 
 out vec4 cellularColor;
 
 void main() {
-  vec4 point = texelFetch(u_points, ivec2(gl_FragCoord.xy), 0);
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec4 point = texelFetch(u_points, texel, 0);
+#ifdef CELLULAR_CELLS
+  ivec4 cell = ivec4(texelFetch(u_cellHigh, texel, 0)) * 65536 + ivec4(texelFetch(u_cellLow, texel, 0));
+#ifdef CELLULAR_3D
+  vec2 F = CELLULAR_FUNCTION(cell.xyz, point.xyz, u_jitter);
+#else
+  vec2 F = CELLULAR_FUNCTION(cell.xy, point.xy, u_jitter);
+#endif
+#else
 #ifdef CELLULAR_3D
   vec2 F = CELLULAR_FUNCTION(point.xyz, u_jitter);
 #else
   vec2 F = CELLULAR_FUNCTION(point.xy, u_jitter);
+#endif
 #endif
   cellularColor = vec4(F, 0.0, 1.0);
 }

@@ -104,6 +104,140 @@ vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
 #endif
 `;
 
+/** GLSL source of `cellular2DInt`, self-contained (helpers included, include-guarded). */
+export const cellular2DInt = /* glsl */ `// webgl-cellular: cellular2DInt, cellular2D with a 32-bit integer hash (WebGL2 only: uint).
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d (see
+// cellular-pcg.glsl). Written anew here.
+//
+//   vec2 cellular2DInt(ivec2 cell, vec2 f)                 jitter 1.0
+//   vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular2DInt(vec2 P)  and  cellular2DInt(vec2 P, float jitter)
+//
+// Returns vec2(F1, F2) over a 3x3 cell search, as cellular2D: the feature points lie within
+// jitter * 3/7 of their cell's centre, but at any of 2^24 positions per axis, not 7.
+// Precision: the pattern does not repeat within +-2^31 cells. Given as cell and fraction,
+// P keeps full float32 precision inside its cell at any cell index; the plain vec2 entry
+// point has fract(P)'s precision, and needs |P| < 2^31.
+// webgl-cellular: the 32-bit integer hash of the integer-hash family (WebGL2 only: uint).
+// Hash: pcg3d, Mark Jarzynski and Marc Olano, "Hash Functions for GPU Rendering", JCGT 9(3),
+// 2020. Written anew here.
+//
+// Why pcg3d: in that study it is the recommended hash from 3 inputs to 3 outputs, of high
+// statistical quality for its cost (a few multiplies and one shift). It hashes the whole
+// 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
+// vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
+// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+#ifndef CELLULAR_PCG_GLSL
+#define CELLULAR_PCG_GLSL
+
+void cellularPcg3D(inout uvec3 x, inout uvec3 y, inout uvec3 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+void cellularPcg3D(inout uvec4 x, inout uvec4 y, inout uvec4 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+// The top 24 bits of a hash as a float in [0, 1): exact in float32.
+vec3 cellularPcgUnit(uvec3 h) { return vec3(h >> 8u) * (1.0 / 16777216.0); }
+vec4 cellularPcgUnit(uvec4 h) { return vec4(h >> 8u) * (1.0 / 16777216.0); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2D_INT_GLSL
+#define CELLULAR_2D_INT_GLSL
+
+// Squared distances from f to the feature points of the column of cells at x offset i
+// (the lanes are the y offsets -1, 0, 1).
+vec3 cellular2DIntColumn(ivec2 cell, vec2 f, int i, float jitter) {
+  uvec3 x = uvec3(uint(cell.x + i));
+  uvec3 y = uvec3(cell.y + ivec3(-1, 0, 1));
+  uvec3 z = uvec3(0u);
+  cellularPcg3D(x, y, z);
+  vec3 ox = cellularPcgUnit(x) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec3 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = f.x - (float(i) + 0.5) + jitter * ox;
+  vec3 dy = f.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter) {
+  vec3 left = cellular2DIntColumn(cell, f, -1, jitter);
+  vec3 middle = cellular2DIntColumn(cell, f, 0, jitter);
+  vec3 right = cellular2DIntColumn(cell, f, 1, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2DInt(ivec2 cell, vec2 f) { return cellular2DInt(cell, f, 1.0); }
+vec2 cellular2DInt(vec2 P, float jitter) { return cellular2DInt(ivec2(floor(P)), fract(P), jitter); }
+vec2 cellular2DInt(vec2 P) { return cellular2DInt(P, 1.0); }
+
+#endif
+`;
+
 /** GLSL source of `cellular2x2`, self-contained (helpers included, include-guarded). */
 export const cellular2x2 = /* glsl */ `// webgl-cellular: cellular2x2, fast 2D cellular (Worley) noise over a 2x2 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
@@ -298,6 +432,253 @@ vec2 cellular2x2Exact(vec2 P, float jitter) {
 }
 
 vec2 cellular2x2Exact(vec2 P) { return cellular2x2Exact(P, 7.0 / 12.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular2x2ExactInt`, self-contained (helpers included, include-guarded). */
+export const cellular2x2ExactInt = /* glsl */ `// webgl-cellular: cellular2x2ExactInt, cellular2x2Exact with a 32-bit integer hash (WebGL2
+// only: uint). Points: cellular2DInt's; block choice and bound: see cellular2x2Exact.glsl.
+// Written anew here.
+//
+//   vec2 cellular2x2ExactInt(ivec2 cell, vec2 f)                 jitter 7/12
+//   vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular2x2ExactInt(vec2 P)  and  cellular2x2ExactInt(vec2 P, float jitter)
+//
+// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 equals cellular2DInt's
+// F1 for every jitter <= 7/12: its offsets lie within jitter * 3/7 of each cell's centre,
+// so cellular2x2Exact's argument holds as it stands. F2 is approximate.
+// Precision: as cellular2DInt, no repeat within +-2^31 cells.
+// webgl-cellular: the 32-bit integer hash of the integer-hash family (WebGL2 only: uint).
+// Hash: pcg3d, Mark Jarzynski and Marc Olano, "Hash Functions for GPU Rendering", JCGT 9(3),
+// 2020. Written anew here.
+//
+// Why pcg3d: in that study it is the recommended hash from 3 inputs to 3 outputs, of high
+// statistical quality for its cost (a few multiplies and one shift). It hashes the whole
+// 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
+// vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
+// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+#ifndef CELLULAR_PCG_GLSL
+#define CELLULAR_PCG_GLSL
+
+void cellularPcg3D(inout uvec3 x, inout uvec3 y, inout uvec3 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+void cellularPcg3D(inout uvec4 x, inout uvec4 y, inout uvec4 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+// The top 24 bits of a hash as a float in [0, 1): exact in float32.
+vec3 cellularPcgUnit(uvec3 h) { return vec3(h >> 8u) * (1.0 / 16777216.0); }
+vec4 cellularPcgUnit(uvec4 h) { return vec4(h >> 8u) * (1.0 / 16777216.0); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2X2_EXACT_INT_GLSL
+#define CELLULAR_2X2_EXACT_INT_GLSL
+
+vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter) {
+  // The block starts one cell down on each axis where P is in its cell's lower half.
+  ivec2 first = ivec2(step(0.5, f)) - 1;
+  ivec4 i = first.x + ivec4(0, 1, 0, 1);
+  ivec4 j = first.y + ivec4(0, 0, 1, 1);
+  uvec4 x = uvec4(cell.x + i);
+  uvec4 y = uvec4(cell.y + j);
+  uvec4 z = uvec4(0u);
+  cellularPcg3D(x, y, z);
+  vec4 ox = cellularPcgUnit(x) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 dx = f.x - (vec4(i) + 0.5) + jitter * ox;
+  vec4 dy = f.y - (vec4(j) + 0.5) + jitter * oy;
+  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+}
+
+vec2 cellular2x2ExactInt(ivec2 cell, vec2 f) { return cellular2x2ExactInt(cell, f, 7.0 / 12.0); }
+vec2 cellular2x2ExactInt(vec2 P, float jitter) { return cellular2x2ExactInt(ivec2(floor(P)), fract(P), jitter); }
+vec2 cellular2x2ExactInt(vec2 P) { return cellular2x2ExactInt(P, 7.0 / 12.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular2x2Int`, self-contained (helpers included, include-guarded). */
+export const cellular2x2Int = /* glsl */ `// webgl-cellular: cellular2x2Int, cellular2x2 with a 32-bit integer hash (WebGL2 only: uint).
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d (see
+// cellular-pcg.glsl). Written anew here.
+//
+//   vec2 cellular2x2Int(ivec2 cell, vec2 f)                 jitter 0.8
+//   vec2 cellular2x2Int(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular2x2Int(vec2 P)  and  cellular2x2Int(vec2 P, float jitter)
+//
+// Returns vec2(F1, F2) over the 2x2 cells above and right of P's cell, with cellular2x2's
+// layout: offsets from each cell's centre in [1/14, 13/14) * jitter, at 2^24 positions per
+// axis. F1 mostly right, F2 often wrong, as cellular2x2.
+// Precision: as cellular2DInt, no repeat within +-2^31 cells.
+// webgl-cellular: the 32-bit integer hash of the integer-hash family (WebGL2 only: uint).
+// Hash: pcg3d, Mark Jarzynski and Marc Olano, "Hash Functions for GPU Rendering", JCGT 9(3),
+// 2020. Written anew here.
+//
+// Why pcg3d: in that study it is the recommended hash from 3 inputs to 3 outputs, of high
+// statistical quality for its cost (a few multiplies and one shift). It hashes the whole
+// 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
+// vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
+// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+#ifndef CELLULAR_PCG_GLSL
+#define CELLULAR_PCG_GLSL
+
+void cellularPcg3D(inout uvec3 x, inout uvec3 y, inout uvec3 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+void cellularPcg3D(inout uvec4 x, inout uvec4 y, inout uvec4 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+// The top 24 bits of a hash as a float in [0, 1): exact in float32.
+vec3 cellularPcgUnit(uvec3 h) { return vec3(h >> 8u) * (1.0 / 16777216.0); }
+vec4 cellularPcgUnit(uvec4 h) { return vec4(h >> 8u) * (1.0 / 16777216.0); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2X2_INT_GLSL
+#define CELLULAR_2X2_INT_GLSL
+
+vec2 cellular2x2Int(ivec2 cell, vec2 f, float jitter) {
+  // Lanes are the cells (0,0), (1,0), (0,1), (1,1).
+  uvec4 x = uvec4(cell.x + ivec4(0, 1, 0, 1));
+  uvec4 y = uvec4(cell.y + ivec4(0, 0, 1, 1));
+  uvec4 z = uvec4(0u);
+  cellularPcg3D(x, y, z);
+  vec4 ox = cellularPcgUnit(x) * (6.0 / 7.0) + (0.5 / 7.0);
+  vec4 oy = cellularPcgUnit(y) * (6.0 / 7.0) + (0.5 / 7.0);
+  vec4 dx = f.x + vec4(-0.5, -1.5, -0.5, -1.5) + jitter * ox;
+  vec4 dy = f.y + vec4(-0.5, -0.5, -1.5, -1.5) + jitter * oy;
+  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+}
+
+vec2 cellular2x2Int(ivec2 cell, vec2 f) { return cellular2x2Int(cell, f, 0.8); }
+vec2 cellular2x2Int(vec2 P, float jitter) { return cellular2x2Int(ivec2(floor(P)), fract(P), jitter); }
+vec2 cellular2x2Int(vec2 P) { return cellular2x2Int(P, 0.8); }
 
 #endif
 `;
@@ -518,6 +899,273 @@ vec2 cellular2x2x2Exact(vec3 P) { return cellular2x2x2Exact(P, 42.0 / 107.0); }
 #endif
 `;
 
+/** GLSL source of `cellular2x2x2ExactInt`, self-contained (helpers included, include-guarded). */
+export const cellular2x2x2ExactInt = /* glsl */ `// webgl-cellular: cellular2x2x2ExactInt, cellular2x2x2Exact with a 32-bit integer hash
+// (WebGL2 only: uint). Points: cellular3DInt's; block choice and bound: see
+// cellular2x2x2Exact.glsl. Written anew here.
+//
+//   vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f)                 jitter 42/107
+//   vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular2x2x2ExactInt(vec3 P)  and  cellular2x2x2ExactInt(vec3 P, float jitter)
+//
+// Returns vec2(F1, F2) over the 8 cubes whose centres surround P. F1 equals cellular3DInt's
+// F1 for every jitter <= 42/107: its offsets lie within jitter * (3/7, 3/7, 5/12) of each
+// cube's centre, so cellular2x2x2Exact's argument holds as it stands. F2 is approximate.
+// Precision: as cellular2DInt, no repeat within +-2^31 cells.
+// webgl-cellular: the 32-bit integer hash of the integer-hash family (WebGL2 only: uint).
+// Hash: pcg3d, Mark Jarzynski and Marc Olano, "Hash Functions for GPU Rendering", JCGT 9(3),
+// 2020. Written anew here.
+//
+// Why pcg3d: in that study it is the recommended hash from 3 inputs to 3 outputs, of high
+// statistical quality for its cost (a few multiplies and one shift). It hashes the whole
+// 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
+// vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
+// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+#ifndef CELLULAR_PCG_GLSL
+#define CELLULAR_PCG_GLSL
+
+void cellularPcg3D(inout uvec3 x, inout uvec3 y, inout uvec3 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+void cellularPcg3D(inout uvec4 x, inout uvec4 y, inout uvec4 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+// The top 24 bits of a hash as a float in [0, 1): exact in float32.
+vec3 cellularPcgUnit(uvec3 h) { return vec3(h >> 8u) * (1.0 / 16777216.0); }
+vec4 cellularPcgUnit(uvec4 h) { return vec4(h >> 8u) * (1.0 / 16777216.0); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2X2X2_EXACT_INT_GLSL
+#define CELLULAR_2X2X2_EXACT_INT_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// layer of block cubes at z offset k; i, j are the lanes' x and y offsets.
+vec4 cellular2x2x2ExactIntLayer(ivec3 cell, vec3 Pc, ivec4 i, ivec4 j, int k, float jitter) {
+  uvec4 x = uvec4(cell.x + i);
+  uvec4 y = uvec4(cell.y + j);
+  uvec4 z = uvec4(uint(cell.z + k));
+  cellularPcg3D(x, y, z);
+  vec4 ox = cellularPcgUnit(x) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 oz = cellularPcgUnit(z) * (5.0 / 6.0) - (5.0 / 12.0);
+  vec4 dx = Pc.x - vec4(i) + jitter * ox;
+  vec4 dy = Pc.y - vec4(j) + jitter * oy;
+  vec4 dz = Pc.z - float(k) + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter) {
+  vec3 Pc = f - 0.5;
+  // The block starts one cube down on each axis where P is below its cube's centre.
+  ivec3 first = ivec3(step(0.0, Pc)) - 1;
+  ivec4 i = first.x + ivec4(0, 1, 0, 1);
+  ivec4 j = first.y + ivec4(0, 0, 1, 1);
+  vec4 near = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z, jitter);
+  vec4 far = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z + 1, jitter);
+  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+}
+
+vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f) { return cellular2x2x2ExactInt(cell, f, 42.0 / 107.0); }
+vec2 cellular2x2x2ExactInt(vec3 P, float jitter) { return cellular2x2x2ExactInt(ivec3(floor(P)), fract(P), jitter); }
+vec2 cellular2x2x2ExactInt(vec3 P) { return cellular2x2x2ExactInt(P, 42.0 / 107.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular2x2x2Int`, self-contained (helpers included, include-guarded). */
+export const cellular2x2x2Int = /* glsl */ `// webgl-cellular: cellular2x2x2Int, cellular2x2x2 with a 32-bit integer hash (WebGL2 only:
+// uint). Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d
+// (see cellular-pcg.glsl). Written anew here.
+//
+//   vec2 cellular2x2x2Int(ivec3 cell, vec3 f)                 jitter 0.8
+//   vec2 cellular2x2x2Int(ivec3 cell, vec3 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular2x2x2Int(vec3 P)  and  cellular2x2x2Int(vec3 P, float jitter)
+//
+// Returns vec2(F1, F2) over the 8 cubes above P's cube's lower corner, with cellular2x2x2's
+// layout: points around each cube's lower corner, offsets within jitter * (3/7, 3/7, 5/12).
+// F1 almost always right, F2 wrong more often, as cellular2x2x2.
+// Precision: as cellular2DInt, no repeat within +-2^31 cells.
+// webgl-cellular: the 32-bit integer hash of the integer-hash family (WebGL2 only: uint).
+// Hash: pcg3d, Mark Jarzynski and Marc Olano, "Hash Functions for GPU Rendering", JCGT 9(3),
+// 2020. Written anew here.
+//
+// Why pcg3d: in that study it is the recommended hash from 3 inputs to 3 outputs, of high
+// statistical quality for its cost (a few multiplies and one shift). It hashes the whole
+// 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
+// vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
+// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+#ifndef CELLULAR_PCG_GLSL
+#define CELLULAR_PCG_GLSL
+
+void cellularPcg3D(inout uvec3 x, inout uvec3 y, inout uvec3 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+void cellularPcg3D(inout uvec4 x, inout uvec4 y, inout uvec4 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+// The top 24 bits of a hash as a float in [0, 1): exact in float32.
+vec3 cellularPcgUnit(uvec3 h) { return vec3(h >> 8u) * (1.0 / 16777216.0); }
+vec4 cellularPcgUnit(uvec4 h) { return vec4(h >> 8u) * (1.0 / 16777216.0); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_2X2X2_INT_GLSL
+#define CELLULAR_2X2X2_INT_GLSL
+
+// Squared distances from f to the feature points of the layer of cubes at z offset k; the
+// lanes are the cubes (0,0), (1,0), (0,1), (1,1).
+vec4 cellular2x2x2IntLayer(ivec3 cell, vec3 f, int k, float jitter) {
+  uvec4 x = uvec4(cell.x + ivec4(0, 1, 0, 1));
+  uvec4 y = uvec4(cell.y + ivec4(0, 0, 1, 1));
+  uvec4 z = uvec4(uint(cell.z + k));
+  cellularPcg3D(x, y, z);
+  vec4 ox = cellularPcgUnit(x) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 oz = cellularPcgUnit(z) * (5.0 / 6.0) - (5.0 / 12.0);
+  vec4 dx = f.x - vec4(0.0, 1.0, 0.0, 1.0) + jitter * ox;
+  vec4 dy = f.y - vec4(0.0, 0.0, 1.0, 1.0) + jitter * oy;
+  vec4 dz = f.z - float(k) + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular2x2x2Int(ivec3 cell, vec3 f, float jitter) {
+  vec4 near = cellular2x2x2IntLayer(cell, f, 0, jitter);
+  vec4 far = cellular2x2x2IntLayer(cell, f, 1, jitter);
+  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+}
+
+vec2 cellular2x2x2Int(ivec3 cell, vec3 f) { return cellular2x2x2Int(cell, f, 0.8); }
+vec2 cellular2x2x2Int(vec3 P, float jitter) { return cellular2x2x2Int(ivec3(floor(P)), fract(P), jitter); }
+vec2 cellular2x2x2Int(vec3 P) { return cellular2x2x2Int(P, 0.8); }
+
+#endif
+`;
+
 /** GLSL source of `cellular3D`, self-contained (helpers included, include-guarded). */
 export const cellular3D = /* glsl */ `// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
@@ -632,6 +1280,146 @@ vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
 #endif
 `;
 
+/** GLSL source of `cellular3DInt`, self-contained (helpers included, include-guarded). */
+export const cellular3DInt = /* glsl */ `// webgl-cellular: cellular3DInt, cellular3D with a 32-bit integer hash (WebGL2 only: uint).
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d (see
+// cellular-pcg.glsl). Written anew here.
+//
+//   vec2 cellular3DInt(ivec3 cell, vec3 f)                 jitter 1.0
+//   vec2 cellular3DInt(ivec3 cell, vec3 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular3DInt(vec3 P)  and  cellular3DInt(vec3 P, float jitter)
+//
+// Returns vec2(F1, F2) over a 3x3x3 cube search, as cellular3D: offsets from each cube's
+// centre within jitter * (3/7, 3/7, 5/12), at 2^24 positions per axis.
+// Precision: as cellular2DInt, no repeat within +-2^31 cells.
+// webgl-cellular: the 32-bit integer hash of the integer-hash family (WebGL2 only: uint).
+// Hash: pcg3d, Mark Jarzynski and Marc Olano, "Hash Functions for GPU Rendering", JCGT 9(3),
+// 2020. Written anew here.
+//
+// Why pcg3d: in that study it is the recommended hash from 3 inputs to 3 outputs, of high
+// statistical quality for its cost (a few multiplies and one shift). It hashes the whole
+// 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
+// vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
+// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+#ifndef CELLULAR_PCG_GLSL
+#define CELLULAR_PCG_GLSL
+
+void cellularPcg3D(inout uvec3 x, inout uvec3 y, inout uvec3 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+void cellularPcg3D(inout uvec4 x, inout uvec4 y, inout uvec4 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+// The top 24 bits of a hash as a float in [0, 1): exact in float32.
+vec3 cellularPcgUnit(uvec3 h) { return vec3(h >> 8u) * (1.0 / 16777216.0); }
+vec4 cellularPcgUnit(uvec4 h) { return vec4(h >> 8u) * (1.0 / 16777216.0); }
+
+#endif
+// webgl-cellular: the incomplete min/max network that keeps the two smallest values.
+// Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): min and max instead of
+// compare-and-swap, and no full sort. Written anew here.
+//
+// Each lane of a (lo, hi) pair holds the smallest and second-smallest value seen in
+// that lane. Folding in a vector costs three min/max; values that can no longer be F1
+// or F2 are dropped instead of sorted. Only the last step works across lanes.
+#ifndef CELLULAR_SORT_GLSL
+#define CELLULAR_SORT_GLSL
+
+// Folds d into the per-lane smallest pair (lo, hi).
+void cellularKeepTwo(inout vec3 lo, inout vec3 hi, vec3 d) {
+  hi = min(hi, max(lo, d));
+  lo = min(lo, d);
+}
+
+// The smallest and second-smallest of the three lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec3 lo, vec3 hi) {
+  float a = min(lo.x, lo.y);
+  float b = max(lo.x, lo.y);
+  float second = min(b, max(a, lo.z));
+  return vec2(min(a, lo.z), min(second, min(min(hi.x, hi.y), hi.z)));
+}
+
+// The smallest and second-smallest of the four lanes of d.
+vec2 cellularLowestTwo(vec4 d) {
+  vec2 lo = min(d.xy, d.zw);
+  vec2 hi = max(d.xy, d.zw);
+  return vec2(min(lo.x, lo.y), min(max(lo.x, lo.y), min(hi.x, hi.y)));
+}
+
+// The smallest and second-smallest of the four lanes of lo, and of every lane of hi.
+vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
+  vec2 f = cellularLowestTwo(lo);
+  vec2 h = min(hi.xy, hi.zw);
+  return vec2(f.x, min(f.y, min(h.x, h.y)));
+}
+
+#endif
+#ifndef CELLULAR_3D_INT_GLSL
+#define CELLULAR_3D_INT_GLSL
+
+// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
+// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets.
+vec3 cellular3DIntRow(ivec3 cell, vec3 Pc, int j, int k, float jitter) {
+  uvec3 x = uvec3(cell.x + ivec3(-1, 0, 1));
+  uvec3 y = uvec3(uint(cell.y + j));
+  uvec3 z = uvec3(uint(cell.z + k));
+  cellularPcg3D(x, y, z);
+  vec3 ox = cellularPcgUnit(x) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec3 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec3 oz = cellularPcgUnit(z) * (5.0 / 6.0) - (5.0 / 12.0);
+  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  vec3 dy = Pc.y - float(j) + jitter * oy;
+  vec3 dz = Pc.z - float(k) + jitter * oz;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+vec2 cellular3DInt(ivec3 cell, vec3 f, float jitter) {
+  vec3 Pc = f - 0.5;
+  vec3 d0 = cellular3DIntRow(cell, Pc, -1, -1, jitter);
+  vec3 d1 = cellular3DIntRow(cell, Pc, 0, -1, jitter);
+  vec3 lo = min(d0, d1);
+  vec3 hi = max(d0, d1);
+  cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 1, -1, jitter));
+  cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, -1, 0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 0, 0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 1, 0, jitter));
+  cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, -1, 1, jitter));
+  cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 0, 1, jitter));
+  cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 1, 1, jitter));
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular3DInt(ivec3 cell, vec3 f) { return cellular3DInt(cell, f, 1.0); }
+vec2 cellular3DInt(vec3 P, float jitter) { return cellular3DInt(ivec3(floor(P)), fract(P), jitter); }
+vec2 cellular3DInt(vec3 P) { return cellular3DInt(P, 1.0); }
+
+#endif
+`;
+
 /** Program templates used by the WebGL2 helpers (internal). */
 export const programTemplates = {
   "fullscreen.vert": /* glsl */ `// One triangle that covers the viewport, made from gl_VertexID alone: no buffers.
@@ -675,18 +1463,36 @@ void main() {
   "sample.frag": /* glsl */ `// Evaluates one cellular function at points read from an RGBA32F texture, one texel per
 // fragment, and writes vec4(F1, F2, 0, 1). The points reach the function bit for bit, so
 // the GPU and the CPU reference see the same float32 inputs. The JS helper defines
-// CELLULAR_FUNCTION and, for a vec3 function, CELLULAR_3D.
+// CELLULAR_FUNCTION and, for a vec3 function, CELLULAR_3D. With CELLULAR_CELLS the points
+// are fractions, for the entry points that take (ivecN cell, vecN fraction), and two more
+// RGBA32F textures hold each int cell as high * 65536 + low: both parts are integers
+// below 2^24, so float32 carries them exactly (WebGL can't upload an int texture from JS
+// in every implementation; headless-gl takes no Int32Array).
 uniform highp sampler2D u_points;
+#ifdef CELLULAR_CELLS
+uniform highp sampler2D u_cellHigh;
+uniform highp sampler2D u_cellLow;
+#endif
 uniform float u_jitter;
 
 out vec4 cellularColor;
 
 void main() {
-  vec4 point = texelFetch(u_points, ivec2(gl_FragCoord.xy), 0);
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec4 point = texelFetch(u_points, texel, 0);
+#ifdef CELLULAR_CELLS
+  ivec4 cell = ivec4(texelFetch(u_cellHigh, texel, 0)) * 65536 + ivec4(texelFetch(u_cellLow, texel, 0));
+#ifdef CELLULAR_3D
+  vec2 F = CELLULAR_FUNCTION(cell.xyz, point.xyz, u_jitter);
+#else
+  vec2 F = CELLULAR_FUNCTION(cell.xy, point.xy, u_jitter);
+#endif
+#else
 #ifdef CELLULAR_3D
   vec2 F = CELLULAR_FUNCTION(point.xyz, u_jitter);
 #else
   vec2 F = CELLULAR_FUNCTION(point.xy, u_jitter);
+#endif
 #endif
   cellularColor = vec4(F, 0.0, 1.0);
 }

@@ -11,52 +11,75 @@ const ROW = 1024;
 /**
  * @typedef {object} CellularSampler
  * @property {import('../variants.js').CellularVariant} variant
- * @property {(points: Float32Array, options?: { jitter?: number }) => Float32Array} sample
- *   points as x, y (2D) or x, y, z (3D) triples; returns F1, F2 per point
+ * @property {boolean} cells whether sample() takes integer cells and fractions
+ * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array }) => Float32Array} sample
+ *   points as x, y (2D) or x, y, z (3D) triples, or, for a sampler made with `cells: true`,
+ *   the fractions in [0, 1) of P = cell + fraction with the int32 cells in the same layout;
+ *   returns F1, F2 per point
  * @property {() => void} dispose
  */
 
 /**
  * Builds a program that evaluates one cellular function at arbitrary points.
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../variants.js').CellularVariant }} [options]
+ * @param {{ variant?: import('../variants.js').CellularVariant, cells?: boolean }} [options]
+ *   cells: call the (ivecN cell, vecN fraction) entry point of an integer-hash variant
  * @returns {CellularSampler}
  */
 export function createCellularSampler(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant'], 'createCellularSampler');
-  const { variant = 'cellular2D' } = options;
+  checkKeys(options, ['variant', 'cells'], 'createCellularSampler');
+  const { variant = 'cellular2D', cells = false } = options;
   checkChoice(variant, variants, 'variant');
+  if (typeof cells !== 'boolean') throw new CellularError(`cells must be true or false, got ${String(cells)}`);
+  if (cells && !variants[variant].integerHash) {
+    const integer = Object.keys(variants).filter((name) => variants[name].integerHash);
+    throw new CellularError(`variant "${variant}" takes no integer cell; cells: true needs one of ${integer.join(', ')}`);
+  }
   const components = variants[variant].is3D ? 3 : 2;
 
-  const program = createProgramFromSources(gl, sampleProgramSources(variant));
+  const program = createProgramFromSources(gl, sampleProgramSources(variant, { cells }));
   const vertexArray = gl.createVertexArray();
-  const locations = { points: gl.getUniformLocation(program, 'u_points'), jitter: gl.getUniformLocation(program, 'u_jitter') };
+  const uniform = (name) => gl.getUniformLocation(program, name);
+  const locations = { points: uniform('u_points'), high: uniform('u_cellHigh'), low: uniform('u_cellLow'), jitter: uniform('u_jitter') };
   let disposed = false;
+
+  /** An RGBA32F texture holding `value(i)` for the `components` values of each point. */
+  function upload(value, count, width, height) {
+    const texels = new Float32Array(width * height * 4);
+    for (let n = 0; n < count; n++) for (let c = 0; c < components; c++) texels[n * 4 + c] = value(n * components + c);
+    const texture = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
+    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl.RGBA, gl.FLOAT, texels);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    return texture;
+  }
 
   return {
     variant,
+    cells,
     sample(points, sampleOptions = {}) {
       if (disposed) throw new CellularError(`sample() on the disposed sampler "${variant}"`);
-      checkKeys(sampleOptions, ['jitter'], 'sample');
+      checkKeys(sampleOptions, cells ? ['jitter', 'cells'] : ['jitter'], 'sample');
       const { jitter = variants[variant].defaultJitter } = sampleOptions;
       checkNumber(jitter, 'jitter', 0, 1);
       if (!(points instanceof Float32Array) || points.length === 0 || points.length % components !== 0) {
         throw new CellularError(`points must be a non-empty Float32Array of ${components === 2 ? 'x, y pairs' : 'x, y, z triples'}`);
       }
+      if (cells && !(sampleOptions.cells instanceof Int32Array && sampleOptions.cells.length === points.length)) {
+        throw new CellularError(`cells must be an Int32Array as long as points (${points.length}), one cell per fraction`);
+      }
       checkWebGL2(gl);
       const count = points.length / components;
       const width = Math.min(count, ROW);
       const height = Math.ceil(count / width);
-      const texels = new Float32Array(width * height * 4);
-      for (let n = 0; n < count; n++) texels.set(points.subarray(n * components, (n + 1) * components), n * 4);
-
-      const input = gl.createTexture();
-      gl.bindTexture(gl.TEXTURE_2D, input);
-      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-      gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, width, height, gl.RGBA, gl.FLOAT, texels);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      const input = upload((i) => points[i], count, width, height);
+      const high = (i) => Math.floor(sampleOptions.cells[i] / 65536);
+      const cellInputs = cells
+        ? [upload(high, count, width, height), upload((i) => sampleOptions.cells[i] - high(i) * 65536, count, width, height)]
+        : [];
       let target;
       try {
         target = createFloatTarget(gl, width, height);
@@ -66,6 +89,14 @@ export function createCellularSampler(gl, options = {}) {
         gl.activeTexture(gl.TEXTURE0);
         gl.bindTexture(gl.TEXTURE_2D, input);
         gl.uniform1i(locations.points, 0);
+        if (cells) {
+          for (const [unit, location] of [[1, locations.high], [2, locations.low]]) {
+            gl.activeTexture(gl.TEXTURE0 + unit);
+            gl.bindTexture(gl.TEXTURE_2D, cellInputs[unit - 1]);
+            gl.uniform1i(location, unit);
+          }
+          gl.activeTexture(gl.TEXTURE0);
+        }
         gl.uniform1f(locations.jitter, jitter);
         gl.bindVertexArray(vertexArray);
         gl.drawArrays(gl.TRIANGLES, 0, 3);
@@ -77,6 +108,7 @@ export function createCellularSampler(gl, options = {}) {
       } finally {
         target?.dispose();
         gl.deleteTexture(input);
+        cellInputs.forEach((texture) => gl.deleteTexture(texture));
       }
     },
     dispose() {

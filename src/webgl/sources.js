@@ -7,8 +7,12 @@ const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n'
 /** The full-screen triangle's vertex shader. */
 export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
 
-function defines(variant) {
-  return [`#define CELLULAR_FUNCTION ${variant}`, ...(variants[variant].is3D ? ['#define CELLULAR_3D'] : [])];
+function defines(variant, cells = false) {
+  return [
+    `#define CELLULAR_FUNCTION ${variant}`,
+    ...(variants[variant].is3D ? ['#define CELLULAR_3D'] : []),
+    ...(cells ? ['#define CELLULAR_CELLS'] : []),
+  ];
 }
 
 /**
@@ -30,8 +34,10 @@ export function renderProgramSources(variant, output) {
 /**
  * Sources of the program that evaluates `variant` at points read from a texture.
  * @param {import('../variants.js').CellularVariant} variant
+ * @param {{ cells?: boolean }} [options] cells: read int cells from a second texture and
+ *   call the integer-hash entry point (cell, fraction)
  */
-export function sampleProgramSources(variant) {
-  const fragment = [HEADER + variants[variant].source, ...defines(variant), programTemplates['sample.frag']].join('\n');
-  return { name: `${variant} sampler`, vertex: vertexSource, fragment };
+export function sampleProgramSources(variant, { cells = false } = {}) {
+  const fragment = [HEADER + variants[variant].source, ...defines(variant, cells), programTemplates['sample.frag']].join('\n');
+  return { name: `${variant} ${cells ? 'cell sampler' : 'sampler'}`, vertex: vertexSource, fragment };
 }

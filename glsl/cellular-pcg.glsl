@@ -1,0 +1,47 @@
+// webgl-cellular: the 32-bit integer hash of the integer-hash family (WebGL2 only: uint).
+// Hash: pcg3d, Mark Jarzynski and Marc Olano, "Hash Functions for GPU Rendering", JCGT 9(3),
+// 2020. Written anew here.
+//
+// Why pcg3d: in that study it is the recommended hash from 3 inputs to 3 outputs, of high
+// statistical quality for its cost (a few multiplies and one shift). It hashes the whole
+// 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
+// vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
+// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+#ifndef CELLULAR_PCG_GLSL
+#define CELLULAR_PCG_GLSL
+
+void cellularPcg3D(inout uvec3 x, inout uvec3 y, inout uvec3 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+void cellularPcg3D(inout uvec4 x, inout uvec4 y, inout uvec4 z) {
+  x = x * 1664525u + 1013904223u;
+  y = y * 1664525u + 1013904223u;
+  z = z * 1664525u + 1013904223u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+  x ^= x >> 16u;
+  y ^= y >> 16u;
+  z ^= z >> 16u;
+  x += y * z;
+  y += z * x;
+  z += x * y;
+}
+
+// The top 24 bits of a hash as a float in [0, 1): exact in float32.
+vec3 cellularPcgUnit(uvec3 h) { return vec3(h >> 8u) * (1.0 / 16777216.0); }
+vec4 cellularPcgUnit(uvec4 h) { return vec4(h >> 8u) * (1.0 / 16777216.0); }
+
+#endif

@@ -1,0 +1,47 @@
+// webgl-cellular: cellular2DInt, cellular2D with a 32-bit integer hash (WebGL2 only: uint).
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d (see
+// cellular-pcg.glsl). Written anew here.
+//
+//   vec2 cellular2DInt(ivec2 cell, vec2 f)                 jitter 1.0
+//   vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular2DInt(vec2 P)  and  cellular2DInt(vec2 P, float jitter)
+//
+// Returns vec2(F1, F2) over a 3x3 cell search, as cellular2D: the feature points lie within
+// jitter * 3/7 of their cell's centre, but at any of 2^24 positions per axis, not 7.
+// Precision: the pattern does not repeat within +-2^31 cells. Given as cell and fraction,
+// P keeps full float32 precision inside its cell at any cell index; the plain vec2 entry
+// point has fract(P)'s precision, and needs |P| < 2^31.
+#include "cellular-pcg.glsl"
+#include "cellular-sort.glsl"
+#ifndef CELLULAR_2D_INT_GLSL
+#define CELLULAR_2D_INT_GLSL
+
+// Squared distances from f to the feature points of the column of cells at x offset i
+// (the lanes are the y offsets -1, 0, 1).
+vec3 cellular2DIntColumn(ivec2 cell, vec2 f, int i, float jitter) {
+  uvec3 x = uvec3(uint(cell.x + i));
+  uvec3 y = uvec3(cell.y + ivec3(-1, 0, 1));
+  uvec3 z = uvec3(0u);
+  cellularPcg3D(x, y, z);
+  vec3 ox = cellularPcgUnit(x) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec3 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec3 dx = f.x - (float(i) + 0.5) + jitter * ox;
+  vec3 dy = f.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  return dx * dx + dy * dy;
+}
+
+vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter) {
+  vec3 left = cellular2DIntColumn(cell, f, -1, jitter);
+  vec3 middle = cellular2DIntColumn(cell, f, 0, jitter);
+  vec3 right = cellular2DIntColumn(cell, f, 1, jitter);
+  vec3 lo = min(left, middle);
+  vec3 hi = max(left, middle);
+  cellularKeepTwo(lo, hi, right);
+  return sqrt(cellularLowestTwo(lo, hi));
+}
+
+vec2 cellular2DInt(ivec2 cell, vec2 f) { return cellular2DInt(cell, f, 1.0); }
+vec2 cellular2DInt(vec2 P, float jitter) { return cellular2DInt(ivec2(floor(P)), fract(P), jitter); }
+vec2 cellular2DInt(vec2 P) { return cellular2DInt(P, 1.0); }
+
+#endif

@@ -1,0 +1,38 @@
+// webgl-cellular: cellular2x2ExactInt, cellular2x2Exact with a 32-bit integer hash (WebGL2
+// only: uint). Points: cellular2DInt's; block choice and bound: see cellular2x2Exact.glsl.
+// Written anew here.
+//
+//   vec2 cellular2x2ExactInt(ivec2 cell, vec2 f)                 jitter 7/12
+//   vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
+//   vec2 cellular2x2ExactInt(vec2 P)  and  cellular2x2ExactInt(vec2 P, float jitter)
+//
+// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 equals cellular2DInt's
+// F1 for every jitter <= 7/12: its offsets lie within jitter * 3/7 of each cell's centre,
+// so cellular2x2Exact's argument holds as it stands. F2 is approximate.
+// Precision: as cellular2DInt, no repeat within +-2^31 cells.
+#include "cellular-pcg.glsl"
+#include "cellular-sort.glsl"
+#ifndef CELLULAR_2X2_EXACT_INT_GLSL
+#define CELLULAR_2X2_EXACT_INT_GLSL
+
+vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter) {
+  // The block starts one cell down on each axis where P is in its cell's lower half.
+  ivec2 first = ivec2(step(0.5, f)) - 1;
+  ivec4 i = first.x + ivec4(0, 1, 0, 1);
+  ivec4 j = first.y + ivec4(0, 0, 1, 1);
+  uvec4 x = uvec4(cell.x + i);
+  uvec4 y = uvec4(cell.y + j);
+  uvec4 z = uvec4(0u);
+  cellularPcg3D(x, y, z);
+  vec4 ox = cellularPcgUnit(x) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
+  vec4 dx = f.x - (vec4(i) + 0.5) + jitter * ox;
+  vec4 dy = f.y - (vec4(j) + 0.5) + jitter * oy;
+  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+}
+
+vec2 cellular2x2ExactInt(ivec2 cell, vec2 f) { return cellular2x2ExactInt(cell, f, 7.0 / 12.0); }
+vec2 cellular2x2ExactInt(vec2 P, float jitter) { return cellular2x2ExactInt(ivec2(floor(P)), fract(P), jitter); }
+vec2 cellular2x2ExactInt(vec2 P) { return cellular2x2ExactInt(P, 7.0 / 12.0); }
+
+#endif

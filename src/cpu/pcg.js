@@ -1,0 +1,30 @@
+// pcg3d, the 32-bit integer hash of the integer-hash family, bit for bit as the GLSL
+// computes it in uint arithmetic: Math.imul multiplies mod 2^32, `| 0` wraps sums, `>>> 0`
+// reads the result unsigned. Mark Jarzynski and Marc Olano, "Hash Functions for GPU
+// Rendering", JCGT 9(3), 2020.
+
+const MULTIPLIER = 1664525;
+const INCREMENT = 1013904223;
+const TWO_TO_MINUS_24 = 2 ** -24;
+
+/** Hashes the integer cell (x, y, z) into out[0..2], each a uint32. */
+export function pcg3d(x, y, z, out) {
+  x = (Math.imul(x, MULTIPLIER) + INCREMENT) | 0;
+  y = (Math.imul(y, MULTIPLIER) + INCREMENT) | 0;
+  z = (Math.imul(z, MULTIPLIER) + INCREMENT) | 0;
+  x = (x + Math.imul(y, z)) | 0;
+  y = (y + Math.imul(z, x)) | 0;
+  z = (z + Math.imul(x, y)) | 0;
+  x ^= x >>> 16;
+  y ^= y >>> 16;
+  z ^= z >>> 16;
+  x = (x + Math.imul(y, z)) | 0;
+  y = (y + Math.imul(z, x)) | 0;
+  z = (z + Math.imul(x, y)) | 0;
+  out[0] = x >>> 0;
+  out[1] = y >>> 0;
+  out[2] = z >>> 0;
+}
+
+/** The top 24 bits of a uint32 hash as a float in [0, 1), exact in float32. */
+export const unit = (h) => (h >>> 8) * TWO_TO_MINUS_24;

@@ -1,0 +1,125 @@
+// The integer-hash family: its hash is pcg3d bit for bit, and GPU and CPU agree when P is
+// given as an int cell plus a float fraction, at cell indices up to 10^9 and beyond.
+import { afterAll, describe, expect, test } from 'vitest';
+import { createCellularSampler, variants } from '../src/index.js';
+import * as cpu from '../src/cpu/index.js';
+import { pcg3d } from '../src/cpu/pcg.js';
+import { webgl2 } from './gl.js';
+import { random } from './random.js';
+
+const SIDE = 128;
+const TOLERANCE = 1e-5;
+const CENTRES = [0, 1e6, -1e6, 1e9, -1e9, 2 ** 31 - 5];
+const HALF_WIDTH = 4; // cells on each side of the centre
+const integerVariants = Object.keys(variants).filter((name) => variants[name].integerHash);
+
+// pcg3d spelled out in BigInt arithmetic mod 2^32: an independent reading of the uint ops.
+function pcg3dBig(x, y, z) {
+  const M = 2n ** 32n;
+  const wrap = (v) => ((v % M) + M) % M;
+  let [a, b, c] = [x, y, z].map((v) => wrap(BigInt(v) * 1664525n + 1013904223n));
+  a = wrap(a + b * c);
+  b = wrap(b + c * a);
+  c = wrap(c + a * b);
+  [a, b, c] = [a ^ (a >> 16n), b ^ (b >> 16n), c ^ (c >> 16n)];
+  a = wrap(a + b * c);
+  b = wrap(b + c * a);
+  c = wrap(c + a * b);
+  return [a, b, c].map(Number);
+}
+
+test('pcg3d with Math.imul matches uint32 arithmetic done in BigInt', () => {
+  const next = random(3);
+  const out = new Uint32Array(3);
+  for (let n = 0; n < 2000; n++) {
+    const cell = [0, 1, 2].map(() => Math.floor((next() * 2 - 1) * 2 ** 31));
+    pcg3d(...cell, out);
+    expect([...out]).toEqual(pcg3dBig(...cell));
+  }
+});
+
+/** SIDE² cells within HALF_WIDTH of `centre` on every axis, and fractions in [0, 1). */
+function cellsAndFractions(seed, components, centre) {
+  const next = random(seed);
+  const cells = new Int32Array(SIDE * SIDE * components);
+  const fractions = new Float32Array(SIDE * SIDE * components);
+  for (let n = 0; n < cells.length; n++) {
+    cells[n] = centre + Math.floor((next() * 2 - 1) * HALF_WIDTH);
+    fractions[n] = Math.min(next(), 1 - 2 ** -24);
+  }
+  return { cells, fractions };
+}
+
+const samplers = {};
+afterAll(() => Object.values(samplers).forEach((s) => s.dispose()));
+
+describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU reference', (variant) => {
+  const { is3D, defaultJitter } = variants[variant];
+  const components = is3D ? 3 : 2;
+  const atCell = cpu[`${variant}Cell`];
+  const cases = CENTRES.flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
+
+  test.each(cases)('around cell %d, jitter %d', (centre, jitter) => {
+    const gl = webgl2();
+    samplers[variant] ??= createCellularSampler(gl, { variant, cells: true });
+    const { cells, fractions } = cellsAndFractions(Math.abs(centre % 9973) + jitter * 100 + components, components, centre);
+    const gpu = samplers[variant].sample(fractions, { jitter, cells });
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+
+    let maxF1 = 0;
+    let maxF2 = 0;
+    for (let n = 0; n < SIDE * SIDE; n++) {
+      const at = n * components;
+      const [f1, f2] = is3D
+        ? atCell(cells[at], cells[at + 1], cells[at + 2], fractions[at], fractions[at + 1], fractions[at + 2], jitter)
+        : atCell(cells[at], cells[at + 1], fractions[at], fractions[at + 1], jitter);
+      maxF1 = Math.max(maxF1, Math.abs(gpu[2 * n] - f1));
+      maxF2 = Math.max(maxF2, Math.abs(gpu[2 * n + 1] - f2));
+    }
+    console.log(`${variant} around cell ${centre}, jitter ${jitter}: ${SIDE * SIDE} points, max |ΔF1| ${maxF1.toExponential(2)}, max |ΔF2| ${maxF2.toExponential(2)}`);
+    expect(maxF1).toBeLessThanOrEqual(TOLERANCE);
+    expect(maxF2).toBeLessThanOrEqual(TOLERANCE);
+  });
+});
+
+describe.each(integerVariants)('%s', (variant) => {
+  const { is3D } = variants[variant];
+  const components = is3D ? 3 : 2;
+  const evaluate = (p) => cpu[variant](...p);
+
+  test('does not repeat every 289 cells: most points change when shifted by 289', () => {
+    const next = random(17);
+    let same = 0;
+    const total = 2000;
+    for (let n = 0; n < total; n++) {
+      const p = Array.from({ length: components }, () => Math.round((next() * 2 - 1) * 2000 * 64) / 64);
+      const shifted = p.slice();
+      shifted[n % components] += 289;
+      if (evaluate(p)[0] === evaluate(shifted)[0]) same++;
+    }
+    expect(same / total).toBeLessThan(0.01);
+  });
+
+  test('the plain entry point is the cell entry point at floor(P), fract(P)', () => {
+    const next = random(19);
+    const atCell = cpu[`${variant}Cell`];
+    for (let n = 0; n < 2000; n++) {
+      const p = Array.from({ length: components }, () => Math.fround((next() * 2 - 1) * 1e4));
+      const cell = p.map(Math.floor);
+      const fraction = p.map((x, axis) => x - cell[axis]);
+      expect(evaluate(p)).toEqual(atCell(...cell, ...fraction));
+    }
+  });
+});
+
+test('a cell sampler refuses a variant without an integer cell, and cells of the wrong length', () => {
+  const gl = webgl2();
+  expect(() => createCellularSampler(gl, { variant: 'cellular2D', cells: true })).toThrow(
+    /variant "cellular2D" takes no integer cell; cells: true needs one of cellular2DInt, /,
+  );
+  const sampler = createCellularSampler(gl, { variant: 'cellular2DInt', cells: true });
+  expect(() => sampler.sample(new Float32Array(4), { cells: new Int32Array(2) })).toThrow(
+    /cells must be an Int32Array as long as points \(4\), one cell per fraction/,
+  );
+  sampler.dispose();
+});
