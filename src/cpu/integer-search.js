@@ -1,9 +1,11 @@
 // The cell search of the integer-hash family on the CPU: P given as an int32 cell index and
 // a float32 fraction, each cell's feature point from pcg3d of its index. As in search.js,
 // the fast functions and the exact brute force differ only in which cells they visit, and
-// every float operation rounds to float32 in the GLSL's order.
+// every float operation rounds to float32 in the GLSL's order, and cells that cannot hold
+// F1 or F2 are skipped (see cell-order.js).
 import { f32 } from './float32.js';
 import { pcg3d, unit } from './pcg.js';
+import { CENTRE_OUT, axisGap, SKIP_FACTOR } from './cell-order.js';
 
 const SIX_SEVENTHS = f32(6 / 7);
 const THREE_SEVENTHS = f32(3 / 7);
@@ -33,12 +35,18 @@ export function searchInt2D(cellX, cellY, fx, fy, jitter, offsetOf, from, to, qu
   const sy = quadrant && fy < 0.5 ? -1 : 0;
   let f1 = Infinity;
   let f2 = Infinity;
-  for (let i = from + sx; i <= to + sx; i++) {
+  for (const i of CENTRE_OUT) {
+    if (i < from + sx || i > to + sx) continue;
     const cx = f32(fx - (i + 0.5));
-    for (let j = from + sy; j <= to + sy; j++) {
+    const gapX = axisGap(cx, jitter);
+    if (gapX > f2 * SKIP_FACTOR) continue;
+    for (const j of CENTRE_OUT) {
+      if (j < from + sy || j > to + sy) continue;
+      const cy = f32(fy - (j + 0.5));
+      if (gapX + axisGap(cy, jitter) > f2 * SKIP_FACTOR) continue;
       pcg3d((cellX + i) | 0, (cellY + j) | 0, 0, hash);
       const dx = f32(cx + f32(jitter * offsetOf(hash[0])));
-      const dy = f32(f32(fy - (j + 0.5)) + f32(jitter * offsetOf(hash[1])));
+      const dy = f32(cy + f32(jitter * offsetOf(hash[1])));
       const d = f32(f32(dx * dx) + f32(dy * dy));
       if (d < f1) {
         f2 = f1;
@@ -64,15 +72,24 @@ export function searchInt3D(cellX, cellY, cellZ, fx, fy, fz, jitter, anchor, fro
   const sz = quadrant && pz < 0 ? -1 : 0;
   let f1 = Infinity;
   let f2 = Infinity;
-  for (let i = from + sx; i <= to + sx; i++) {
+  for (const i of CENTRE_OUT) {
+    if (i < from + sx || i > to + sx) continue;
     const cx = f32(px - i);
-    for (let j = from + sy; j <= to + sy; j++) {
+    const gapX = axisGap(cx, jitter);
+    if (gapX > f2 * SKIP_FACTOR) continue;
+    for (const j of CENTRE_OUT) {
+      if (j < from + sy || j > to + sy) continue;
       const cy = f32(py - j);
-      for (let k = from + sz; k <= to + sz; k++) {
+      const gapXY = gapX + axisGap(cy, jitter);
+      if (gapXY > f2 * SKIP_FACTOR) continue;
+      for (const k of CENTRE_OUT) {
+        if (k < from + sz || k > to + sz) continue;
+        const cz = f32(pz - k);
+        if (gapXY + axisGap(cz, jitter) > f2 * SKIP_FACTOR) continue;
         pcg3d((cellX + i) | 0, (cellY + j) | 0, (cellZ + k) | 0, hash);
         const dx = f32(cx + f32(jitter * centred(hash[0])));
         const dy = f32(cy + f32(jitter * centred(hash[1])));
-        const dz = f32(f32(pz - k) + f32(jitter * depth(hash[2])));
+        const dz = f32(cz + f32(jitter * depth(hash[2])));
         const d = f32(f32(f32(dx * dx) + f32(dy * dy)) + f32(dz * dz));
         if (d < f1) {
           f2 = f1;

@@ -1,0 +1,58 @@
+// The 2x2 and 2x2x2 searches picked by quadrant find the exact F1 at every jitter up to
+// their bound (7/12 in 2D, 42/107 in 3D; the argument is in their GLSL headers), and not
+// above it. "Exact" is bit for bit: the fast search and the brute force compute each
+// point's distance the same way, so a missed nearest point shows as any difference.
+import { describe, expect, test } from 'vitest';
+import * as cpu from '../src/cpu/index.js';
+import { variants } from '../src/variants.js';
+import { randomPoints } from './random.js';
+
+const cases = [
+  ['cellular2x2Exact', cpu.exactCellular2D],
+  ['cellular2x2x2Exact', cpu.exactCellular3D],
+  ['cellular2x2ExactInt', cpu.exactCellular2DInt],
+  ['cellular2x2x2ExactInt', cpu.exactCellular3DInt],
+];
+
+/** How many of n random points get an F1 other than the brute force's. */
+function wrongF1(variant, exact, jitter, n, seed) {
+  const components = variants[variant].is3D ? 3 : 2;
+  const fast = cpu[variant];
+  const points = randomPoints(seed, n, components, 0, 1000);
+  let wrong = 0;
+  if (components === 2) {
+    for (let i = 0; i < 2 * n; i += 2) {
+      if (fast(points[i], points[i + 1], jitter)[0] !== exact(points[i], points[i + 1], jitter, variant)[0]) wrong++;
+    }
+  } else {
+    for (let i = 0; i < 3 * n; i += 3) {
+      const [x, y, z] = [points[i], points[i + 1], points[i + 2]];
+      if (fast(x, y, z, jitter)[0] !== exact(x, y, z, jitter, variant)[0]) wrong++;
+    }
+  }
+  return wrong;
+}
+
+describe.each(cases)('%s', (variant, exact) => {
+  const bound = variants[variant].defaultJitter;
+
+  test('its default jitter is its bound', () => {
+    expect(bound).toBe(variants[variant].is3D ? 42 / 107 : 7 / 12);
+  });
+
+  test('F1 is exact on 10^6 random points at the bound', { timeout: 120000 }, () => {
+    const wrong = wrongF1(variant, exact, bound, 1e6, 61);
+    console.log(`${variant}, jitter ${bound.toFixed(4)} (the bound): ${wrong} wrong F1 in 10^6 points`);
+    expect(wrong).toBe(0);
+  });
+
+  test.each([0.25, bound / 2])('F1 is exact on 10^5 random points at jitter %d', { timeout: 60000 }, (jitter) => {
+    expect(wrongF1(variant, exact, jitter, 1e5, 67)).toBe(0);
+  });
+
+  test('F1 is wrong at some points at jitter 1, above the bound', { timeout: 60000 }, () => {
+    const wrong = wrongF1(variant, exact, 1, 1e5, 71);
+    console.log(`${variant}, jitter 1: ${wrong} wrong F1 in 10^5 points`);
+    expect(wrong).toBeGreaterThan(0);
+  });
+});
