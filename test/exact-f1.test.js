@@ -2,16 +2,23 @@
 // their bound (7/12 in 2D, 42/107 in 3D; the argument is in their GLSL headers), and not
 // above it. "Exact" is bit for bit: the fast search and the brute force compute each
 // point's distance the same way, so a missed nearest point shows as any difference.
+// The reference cellular2x2x2 is in the list too: its points sit symmetrically about each
+// cube's lower corner, and the 8 corners it searches always surround P, so the same
+// argument, and the same bound, holds for it.
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { variants } from '../src/variants.js';
 import { randomPoints } from './random.js';
 
+const BOUND_2D = 7 / 12;
+const BOUND_3D = 42 / 107;
 const cases = [
-  ['cellular2x2Exact', cpu.exactCellular2D],
-  ['cellular2x2x2Exact', cpu.exactCellular3D],
-  ['cellular2x2ExactInt', cpu.exactCellular2DInt],
-  ['cellular2x2x2ExactInt', cpu.exactCellular3DInt],
+  ['cellular2x2Exact', cpu.exactCellular2D, BOUND_2D],
+  ['cellular2x2x2Exact', cpu.exactCellular3D, BOUND_3D],
+  ['cellular2x2ExactInt', cpu.exactCellular2DInt, BOUND_2D],
+  ['cellular2x2x2ExactInt', cpu.exactCellular3DInt, BOUND_3D],
+  ['cellular2x2x2', cpu.exactCellular3D, BOUND_3D],
+  ['cellular2x2x2Int', cpu.exactCellular3DInt, BOUND_3D],
 ];
 
 /** How many of n random points get an F1 other than the brute force's. */
@@ -33,13 +40,11 @@ function wrongF1(variant, exact, jitter, n, seed) {
   return wrong;
 }
 
-describe.each(cases)('%s', (variant, exact) => {
-  const bound = variants[variant].defaultJitter;
+test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, _, bound) => {
+  expect(variants[variant].defaultJitter).toBe(bound);
+});
 
-  test('its default jitter is its bound', () => {
-    expect(bound).toBe(variants[variant].is3D ? 42 / 107 : 7 / 12);
-  });
-
+describe.each(cases)('%s', (variant, exact, bound) => {
   test('F1 is exact on 10^6 random points at the bound', { timeout: 120000 }, () => {
     const wrong = wrongF1(variant, exact, bound, 1e6, 61);
     console.log(`${variant}, jitter ${bound.toFixed(4)} (the bound): ${wrong} wrong F1 in 10^6 points`);
