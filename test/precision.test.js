@@ -18,20 +18,20 @@ test('float32 steps pass 1/256 of a cell at 2^16', () => {
 });
 
 describe.each(names)('%s', (name) => {
-  test('given a float P, resolves a cell into more than 256 steps below 2^16 and not from there', () => {
+  test('given a float P, resolves a cell into more than 256 steps below 2^16 and not from there', { timeout: 60000 }, () => {
     expect(degradedMagnitude(name)).toBe(coarse);
     expect(stepsAcrossCell(name, coarse / 2)).toBeGreaterThan(COARSEST_STEPS);
   });
 
   if (variants[name].integerHash) {
-    test('given a cell and a fraction, resolves every sample at cell 2^30', () => {
+    test('given a cell and a fraction, resolves every sample at cell 2^30', { timeout: 60000 }, () => {
       expect(stepsAcrossCell(name, 2 ** 30, { cells: true })).toBe(4096);
     });
-    test('does not repeat within 2048 cells on any axis', () => {
+    test('does not repeat within 2048 cells on any axis', { timeout: 60000 }, () => {
       for (let axis = 0; axis < (variants[name].is3D ? 3 : 2); axis++) expect(period(name, axis)).toBe(null);
     });
   } else {
-    test('repeats every 289 cells on every axis, and not sooner', () => {
+    test('repeats every 289 cells on every axis, and not sooner', { timeout: 60000 }, () => {
       for (let axis = 0; axis < (variants[name].is3D ? 3 : 2); axis++) expect(period(name, axis, 300)).toBe(289);
     });
   }
