@@ -46,6 +46,15 @@ function precisionTable() {
 
 const { positive, negative } = precision.mod289;
 const section = `${START}
+**What this adds.** \`cellular2x2Exact\` and \`cellular2x2x2Exact\`: 2×2 and 2×2×2 searches with
+exact F1 up to a stated jitter, same signatures as \`cellular2x2\`. The integer-hash family,
+WebGL2 only: \`cellular2DInt\`, \`cellular2x2Int\`, \`cellular3DInt\`, \`cellular2x2x2Int\`,
+\`cellular2x2ExactInt\`, \`cellular2x2x2ExactInt\`, each as \`f(ivec2 cell, vec2 fraction[, jitter])\`
+(\`ivec3\`/\`vec3\` in 3D) and as \`f(vec2 P[, jitter])\`. On the CPU: \`cellular2DInt(x, y, jitter)\`
+and \`cellular2DIntCell(cellX, cellY, fx, fy, jitter)\`, and so on; on the GPU,
+\`createCellularSampler(gl, { variant: 'cellular2DInt', cells: true }).sample(fractions, { cells })\`
+takes the cells as an \`Int32Array\`.
+
 Every figure below comes from \`npm run accuracy\` and \`npm run precision\` (JSON in
 \`bench/results/\`); \`node scripts/accuracy-readme.js\` writes this section from them.
 

@@ -693,7 +693,9 @@ export const cellular2x2x2 = /* glsl */ `// webgl-cellular: cellular2x2x2, fast 
 // Returns vec2(F1, F2): distances from P to the nearest and second-nearest feature point
 // among the 8 cubes around P. F1 lies in [0, about 1.3].
 // Cost: 8 feature points; about three times the speed of cellular3D, near cellular2D.
-// Accuracy: F1 is almost always right; F2 is wrong more often, less so at lower jitter.
+// Accuracy: F1 is almost always right, and exact for jitter <= 42/107: the points sit
+// symmetrically about the 8 corners that surround P (the argument is in
+// cellular2x2x2Exact.glsl). F2 is wrong more often, less so at lower jitter.
 // Feature points sit around each cube's lower corner, not its centre.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 // webgl-cellular: permutation-polynomial hash shared by the cellular functions.
