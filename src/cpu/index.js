@@ -1,4 +1,4 @@
-// webgl-cellular/cpu: the four cellular functions on the CPU, with float32 semantics, and
+// webgl-cellular/cpu: the cellular functions on the CPU, with float32 semantics, and
 // an exact brute-force search over the same feature points. Works in Node and browsers.
 import { search2D, search3D } from './search.js';
 import { centredOffset2D, shiftedOffset2D } from './feature-points.js';
