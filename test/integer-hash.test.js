@@ -1,7 +1,8 @@
 // The integer-hash family: its hash is pcg3d bit for bit, and GPU and CPU agree when P is
 // given as an int cell plus a float fraction, at cell indices up to 10^9 and beyond.
 import { afterAll, describe, expect, test } from 'vitest';
-import { createCellularSampler, variants } from '../src/index.js';
+import { cellular3DInt, createCellularSampler, createFloatTarget, createProgramFromSources, variants } from '../src/index.js';
+import { vertexSource } from '../src/webgl/sources.js';
 import * as cpu from '../src/cpu/index.js';
 import { pcg3d } from '../src/cpu/pcg.js';
 import { webgl2 } from './gl.js';
@@ -36,6 +37,57 @@ test('pcg3d with Math.imul matches uint32 arithmetic done in BigInt', () => {
     pcg3d(...cell, out);
     expect([...out]).toEqual(pcg3dBig(...cell));
   }
+});
+
+test('pcg3d on the GPU equals the CPU hash in all 32 bits, at cells around 0 and ±10^9', () => {
+  // Each fragment hashes one cell and writes one of its three words as two exact 16-bit halves.
+  const gl = webgl2();
+  const fragment = [
+    '#version 300 es',
+    'precision highp float;',
+    'precision highp int;',
+    cellular3DInt,
+    'uniform ivec3 u_origin;',
+    'uniform int u_word;',
+    'out vec4 color;',
+    'void main() {',
+    '  ivec2 pixel = ivec2(gl_FragCoord.xy);',
+    '  uvec3 x = uvec3(uint(u_origin.x + pixel.x)), y = uvec3(uint(u_origin.y + pixel.y)), z = uvec3(uint(u_origin.z));',
+    '  cellularPcg3D(x, y, z);',
+    '  uint h = u_word == 0 ? x.x : u_word == 1 ? y.x : z.x;',
+    '  color = vec4(float(h >> 16u), float(h & 65535u), 0.0, 1.0);',
+    '}',
+  ].join('\n');
+  const program = createProgramFromSources(gl, { vertex: vertexSource, fragment, name: 'pcg3d' });
+  const SIZE = 64;
+  const target = createFloatTarget(gl, SIZE, SIZE);
+  const out = new Uint32Array(3);
+  let compared = 0;
+  let wrong = 0;
+  for (const origin of [[-32, -32, 0], [1e9, -1e9, 7], [-1e9, 1e9, -1e9]]) {
+    for (let word = 0; word < 3; word++) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+      gl.viewport(0, 0, SIZE, SIZE);
+      gl.useProgram(program);
+      gl.uniform3i(gl.getUniformLocation(program, 'u_origin'), ...origin);
+      gl.uniform1i(gl.getUniformLocation(program, 'u_word'), word);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const pixels = target.read();
+      for (let y = 0; y < SIZE; y++) {
+        for (let x = 0; x < SIZE; x++) {
+          pcg3d(origin[0] + x, origin[1] + y, origin[2], out);
+          const at = (y * SIZE + x) * 4;
+          if (pixels[at] * 65536 + pixels[at + 1] !== out[word]) wrong++;
+          compared++;
+        }
+      }
+    }
+  }
+  target.dispose();
+  gl.deleteProgram(program);
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  console.log(`pcg3d: ${compared} hash words compared, ${wrong} differ between the GPU and the CPU`);
+  expect(wrong).toBe(0);
 });
 
 /** SIDE² cells within HALF_WIDTH of `centre` on every axis, and fractions in [0, 1). */
