@@ -6,7 +6,8 @@
 // statistical quality for its cost (a few multiplies and one shift). It hashes the whole
 // 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
 // vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
-// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+// Negative cells become uint by their two's-complement bits and sums wrap mod 2^32, as on
+// every WebGL2 implementation and in the CPU reference (tested at cells down to -10^9).
 #ifndef CELLULAR_PCG_GLSL
 #define CELLULAR_PCG_GLSL
 

@@ -109,4 +109,6 @@ export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
   if (!Object.hasOwn(ANCHORS_3D, layout)) throw unknownLayout(layout, ANCHORS_3D);
   return search3D(x, y, z, jitter, ANCHORS_3D[layout], -2, 2);
 }
+
+// The integer-hash family: cellular2DInt, cellular2DIntCell, exactCellular2DInt and kin.
 export * from './integer-hash.js';

@@ -126,7 +126,8 @@ export const cellular2DInt = /* glsl */ `// webgl-cellular: cellular2DInt, cellu
 // statistical quality for its cost (a few multiplies and one shift). It hashes the whole
 // 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
 // vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
-// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+// Negative cells become uint by their two's-complement bits and sums wrap mod 2^32, as on
+// every WebGL2 implementation and in the CPU reference (tested at cells down to -10^9).
 #ifndef CELLULAR_PCG_GLSL
 #define CELLULAR_PCG_GLSL
 
@@ -457,7 +458,8 @@ export const cellular2x2ExactInt = /* glsl */ `// webgl-cellular: cellular2x2Exa
 // statistical quality for its cost (a few multiplies and one shift). It hashes the whole
 // 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
 // vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
-// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+// Negative cells become uint by their two's-complement bits and sums wrap mod 2^32, as on
+// every WebGL2 implementation and in the CPU reference (tested at cells down to -10^9).
 #ifndef CELLULAR_PCG_GLSL
 #define CELLULAR_PCG_GLSL
 
@@ -582,7 +584,8 @@ export const cellular2x2Int = /* glsl */ `// webgl-cellular: cellular2x2Int, cel
 // statistical quality for its cost (a few multiplies and one shift). It hashes the whole
 // 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
 // vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
-// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+// Negative cells become uint by their two's-complement bits and sums wrap mod 2^32, as on
+// every WebGL2 implementation and in the CPU reference (tested at cells down to -10^9).
 #ifndef CELLULAR_PCG_GLSL
 #define CELLULAR_PCG_GLSL
 
@@ -922,7 +925,8 @@ export const cellular2x2x2ExactInt = /* glsl */ `// webgl-cellular: cellular2x2x
 // statistical quality for its cost (a few multiplies and one shift). It hashes the whole
 // 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
 // vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
-// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+// Negative cells become uint by their two's-complement bits and sums wrap mod 2^32, as on
+// every WebGL2 implementation and in the CPU reference (tested at cells down to -10^9).
 #ifndef CELLULAR_PCG_GLSL
 #define CELLULAR_PCG_GLSL
 
@@ -1058,7 +1062,8 @@ export const cellular2x2x2Int = /* glsl */ `// webgl-cellular: cellular2x2x2Int,
 // statistical quality for its cost (a few multiplies and one shift). It hashes the whole
 // 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
 // vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
-// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+// Negative cells become uint by their two's-complement bits and sums wrap mod 2^32, as on
+// every WebGL2 implementation and in the CPU reference (tested at cells down to -10^9).
 #ifndef CELLULAR_PCG_GLSL
 #define CELLULAR_PCG_GLSL
 
@@ -1302,7 +1307,8 @@ export const cellular3DInt = /* glsl */ `// webgl-cellular: cellular3DInt, cellu
 // statistical quality for its cost (a few multiplies and one shift). It hashes the whole
 // 32-bit cell index, so the pattern never repeats within +-2^31 cells. The lanes of the
 // vectors are cells: x, y, z hold the cells' coordinates and come back as their hashes.
-// uint(int) keeps the bit pattern, and uint arithmetic wraps, on the CPU as on the GPU.
+// Negative cells become uint by their two's-complement bits and sums wrap mod 2^32, as on
+// every WebGL2 implementation and in the CPU reference (tested at cells down to -10^9).
 #ifndef CELLULAR_PCG_GLSL
 #define CELLULAR_PCG_GLSL
 
