@@ -89,7 +89,8 @@ ${precisionTable()}
 \`mod289\` returns the exact remainder for ${negative.notReduced + 1} … ${positive.notReduced - 1};
 further out it can return −1 or 289, which hash the same, and the hash first goes wrong at
 ${positive.hashWrong} and ${negative.hashWrong}, beyond 2^23 where \`fract(P)\` is already 0.
-So the float input, not the hash, is what limits the classic functions.
+So, the 289-cell period aside, the float input limits the classic functions, not their
+mod 289 arithmetic.
 
 ![Precision limits](bench/images/precision.png)
 
