@@ -2,12 +2,13 @@
 // npm run accuracy: how often each fast function's F1 and F2 differ from the exact brute
 // force over the same feature points, and by how much, on uniform random points. Prints a
 // table and writes bench/results/accuracy.json. Every function of the variants table is
-// measured; one without a brute force of its layout is listed as such, not left out.
+// measured; one that returns no F1 and F2, or has no brute force of its layout, is listed
+// as such, not left out.
 // Usage: node bench/accuracy.js [--points N]   (default 10^6 per function and jitter)
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { variants } from '../src/variants.js';
+import { variants, results as resultTypes } from '../src/variants.js';
 import * as cpu from '../src/cpu/index.js';
 import { random } from '../test/random.js';
 
@@ -16,6 +17,12 @@ export const JITTERS = [0.25, 0.5, 0.8, 1];
 export const THRESHOLD = 1e-6;
 /** Points are uniform in [-HALF_WIDTH, HALF_WIDTH) on each axis. */
 const HALF_WIDTH = 1000;
+
+/** Whether `variant` returns F1 and F2 (alone, or in a struct's F). */
+export const hasDistances = (variant) => resultTypes[variants[variant].returns].floats.slice(0, 2).join() === 'F1,F2';
+
+/** [F1, F2] of a CPU function's result: the array itself, or a struct's F. */
+export const distancesOf = (result) => (Array.isArray(result) ? result : result.F);
 
 /** The brute force over `variant`'s feature points, or null when there is none. */
 export function exactOf(variant) {
@@ -49,11 +56,11 @@ export function measure(variant, jitter, n, seed = 1) {
     let truth;
     if (is3D) {
       const [x, y, z] = [coordinate(), coordinate(), coordinate()];
-      got = fast(x, y, z, jitter);
+      got = distancesOf(fast(x, y, z, jitter));
       truth = exact(x, y, z, jitter, variant);
     } else {
       const [x, y] = [coordinate(), coordinate()];
-      got = fast(x, y, jitter);
+      got = distancesOf(fast(x, y, jitter));
       truth = exact(x, y, jitter, variant);
     }
     const e1 = Math.abs(got[0] - truth[0]);
@@ -85,6 +92,10 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   if (!Number.isInteger(n) || n < 1) throw new Error(`--points must be a positive integer, got ${process.argv[at + 1]}`);
   const results = [];
   for (const variant of Object.keys(variants)) {
+    if (!hasDistances(variant)) {
+      results.push({ variant, note: `returns no F1, F2 (a ${variants[variant].returns})` });
+      continue;
+    }
     if (!exactOf(variant)) {
       results.push({ variant, note: 'no brute force for its layout' });
       continue;

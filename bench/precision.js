@@ -16,12 +16,14 @@ const SAMPLES = 4096;
 export const COARSEST_STEPS = 256;
 const OTHER_AXES = [0.37, 0.61];
 
+/** The first float of a CPU function's result: F1, or the value of a float function. */
+const firstOf = (result) => (typeof result === 'number' ? result : Array.isArray(result) ? result[0] : result.F[0]);
 const plain = (variant, x) => cpu[variant](x, ...OTHER_AXES.slice(0, variants[variant].is3D ? 2 : 1));
 const atCell = (variant, cell, f) =>
   variants[variant].is3D ? cpu[`${variant}Cell`](cell, 0, 0, f, ...OTHER_AXES) : cpu[`${variant}Cell`](cell, 0, f, OTHER_AXES[0]);
 
 /**
- * How many steps F1 takes across the cell [start, start + 1) along x, sampled at SAMPLES
+ * How many steps F1 (or a float function's value) takes across the cell [start, start + 1) along x, sampled at SAMPLES
  * points: P's float32 spacing there caps it. With `cells`, P is given as the cell index
  * plus a fraction (integer-hash variants only).
  */
@@ -30,7 +32,7 @@ export function stepsAcrossCell(variant, start, { cells = false } = {}) {
   let previous = NaN;
   for (let i = 0; i < SAMPLES; i++) {
     const f = (i + 0.5) / SAMPLES;
-    const value = cells ? atCell(variant, start, Math.fround(f))[0] : plain(variant, Math.fround(start + f))[0];
+    const value = firstOf(cells ? atCell(variant, start, Math.fround(f)) : plain(variant, Math.fround(start + f)));
     if (value !== previous) steps++;
     previous = value;
   }
@@ -50,13 +52,13 @@ export function period(variant, axis, maxShift = 2048) {
   const components = variants[variant].is3D ? 3 : 2;
   // Points on a 1/64 grid below 2^10: exact in float32 before and after any shift tried.
   const points = Array.from({ length: 64 }, (_, n) => Array.from({ length: components }, (_, c) => ((n * 37 + c * 101) % 640) / 64 - 5));
-  const evaluate = (p) => cpu[variant](...p);
-  const values = points.map((p) => evaluate(p)[0]);
+  const evaluate = (p) => firstOf(cpu[variant](...p));
+  const values = points.map(evaluate);
   for (let shift = 1; shift <= maxShift; shift++) {
     const repeats = points.every((p, n) => {
       const q = p.slice();
       q[axis] += shift;
-      return evaluate(q)[0] === values[n];
+      return evaluate(q) === values[n];
     });
     if (repeats) return shift;
   }

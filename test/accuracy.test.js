@@ -2,10 +2,10 @@
 // real errors: a small run, checked against what the exact-F1 argument predicts.
 import { expect, test } from 'vitest';
 import { variants } from '../src/variants.js';
-import { exactOf, formatTable, measure } from '../bench/accuracy.js';
+import { exactOf, formatTable, hasDistances, measure } from '../bench/accuracy.js';
 
-test('every function has a brute force over its own feature points', () => {
-  const missing = Object.keys(variants).filter((variant) => !exactOf(variant));
+test('every function that returns F1 and F2 has a brute force over its own feature points', () => {
+  const missing = Object.keys(variants).filter((variant) => hasDistances(variant) && !exactOf(variant));
   expect(missing, 'add their layouts to exactCellular2D/3D (or the Int ones) in src/cpu').toEqual([]);
 });
 

@@ -1,7 +1,7 @@
 // createCellularRenderer draws what the CPU reference computes, through each output mapping,
 // to a float target and to the canvas.
 import { describe, expect, test } from 'vitest';
-import { createCellularRenderer, createFloatTarget, outputs, variants } from '../src/index.js';
+import { createCellularRenderer, createFloatTarget, results, variants } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 import { webgl2 } from './gl.js';
 
@@ -17,12 +17,16 @@ function expected(variant, output, x, y, jitter = variants[variant].defaultJitte
   return mapping[output](F);
 }
 
-test('the test knows every output mapping', () => {
-  expect(Object.keys(mapping)).toEqual(Object.keys(outputs));
+// The functions that return vec2(F1, F2) and their outputs; test/outputs.test.js has the others.
+const distanceOutputs = results.vec2.outputs;
+const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
+
+test('the test knows every output mapping of vec2(F1, F2)', () => {
+  expect(Object.keys(mapping)).toEqual(distanceOutputs);
 });
 
-describe.each(Object.keys(variants))('%s', (variant) => {
-  test.each(Object.keys(outputs))('output %s to a float target matches the CPU', (output) => {
+describe.each(distanceVariants)('%s', (variant) => {
+  test.each(distanceOutputs)('output %s to a float target matches the CPU', (output) => {
     const gl = webgl2();
     const renderer = createCellularRenderer(gl, { variant, output });
     const target = createFloatTarget(gl, SIZE, SIZE);

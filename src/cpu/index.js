@@ -2,6 +2,9 @@
 // an exact brute-force search over the same feature points. Works in Node and browsers.
 import { search2D, search3D } from './search.js';
 import { centredOffset2D, shiftedOffset2D } from './feature-points.js';
+import { cellularCell } from './cell.js';
+import { cellularEdge } from './edge.js';
+import { cellularGrad } from './gradient.js';
 
 /**
  * cellular2D on the CPU: F1 and F2 over a 3x3 cell search, as the GLSL computes them.
@@ -74,8 +77,15 @@ export function cellular2x2x2Exact(x, y, z, jitter = 42 / 107) {
   return search3D(x, y, z, jitter, 0.5, 0, 1, true);
 }
 
-const LAYOUTS_2D = { cellular2D: centredOffset2D, cellular2x2: shiftedOffset2D, cellular2x2Exact: centredOffset2D };
-const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0, cellular2x2x2Exact: 0.5 };
+// The cell and gradient functions search cellular2D's and cellular3D's feature points.
+const LAYOUTS_2D = {
+  cellular2D: centredOffset2D,
+  cellular2x2: shiftedOffset2D,
+  cellular2x2Exact: centredOffset2D,
+  cellular2DCell: centredOffset2D,
+  cellular2DGrad: centredOffset2D,
+};
+const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0, cellular2x2x2Exact: 0.5, cellular3DCell: 0.5, cellular3DGrad: 0.5 };
 
 function unknownLayout(layout, allowed) {
   return new Error(`webgl-cellular: unknown layout ${JSON.stringify(layout)}; use one of ${Object.keys(allowed).join(', ')}`);
@@ -87,7 +97,8 @@ function unknownLayout(layout, allowed) {
  * @param {number} x
  * @param {number} y
  * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular2D' | 'cellular2x2' | 'cellular2x2Exact'} [layout='cellular2D'] whose feature points to use
+ * @param {'cellular2D' | 'cellular2x2' | 'cellular2x2Exact' | 'cellular2DCell' | 'cellular2DGrad'} [layout='cellular2D']
+ *   whose feature points to use
  * @returns {[number, number]} [F1, F2]
  */
 export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
@@ -102,13 +113,86 @@ export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
  * @param {number} y
  * @param {number} z
  * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular3D' | 'cellular2x2x2' | 'cellular2x2x2Exact'} [layout='cellular3D'] whose feature points to use
+ * @param {'cellular3D' | 'cellular2x2x2' | 'cellular2x2x2Exact' | 'cellular3DCell' | 'cellular3DGrad'} [layout='cellular3D']
+ *   whose feature points to use
  * @returns {[number, number]} [F1, F2]
  */
 export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
   if (!Object.hasOwn(ANCHORS_3D, layout)) throw unknownLayout(layout, ANCHORS_3D);
   return search3D(x, y, z, jitter, ANCHORS_3D[layout], -2, 2);
 }
+
+/**
+ * @typedef {object} CellularCellResult
+ * @property {[number, number]} F [F1, F2], equal to the plain function's bit for bit
+ * @property {number[]} nearest the nearest feature point, in P's coordinates
+ * @property {number[]} second the second-nearest feature point, in P's coordinates
+ * @property {[number, number]} value per-cell values in [0, 1) of the nearest and second cells
+ */
+
+/**
+ * @typedef {object} CellularGradResult
+ * @property {[number, number]} F [F1, F2], equal to the plain function's bit for bit
+ * @property {number[]} gradF1 the gradient of F1, a unit vector (zero where F1 = 0)
+ * @property {number[]} gradF2 the gradient of F2, a unit vector (zero where F2 = 0)
+ */
+
+/**
+ * cellular2DCell on the CPU: cellular2D with the nearest two feature points and their cells' values.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularCellResult}
+ */
+export const cellular2DCell = (x, y, jitter = 1) => cellularCell([x, y], jitter);
+
+/**
+ * cellular3DCell on the CPU: cellular3D with the nearest two feature points and their cells' values.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularCellResult}
+ */
+export const cellular3DCell = (x, y, z, jitter = 1) => cellularCell([x, y, z], jitter);
+
+/**
+ * cellular2DEdge on the CPU: the distance from P to the border of its Voronoi cell.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {number}
+ */
+export const cellular2DEdge = (x, y, jitter = 1) => cellularEdge([x, y], jitter);
+
+/**
+ * cellular3DEdge on the CPU: the distance from P to the border of its Voronoi cell.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {number}
+ */
+export const cellular3DEdge = (x, y, z, jitter = 1) => cellularEdge([x, y, z], jitter);
+
+/**
+ * cellular2DGrad on the CPU: cellular2D with the analytic gradients of F1 and F2.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularGradResult}
+ */
+export const cellular2DGrad = (x, y, jitter = 1) => cellularGrad([x, y], jitter);
+
+/**
+ * cellular3DGrad on the CPU: cellular3D with the analytic gradients of F1 and F2.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {CellularGradResult}
+ */
+export const cellular3DGrad = (x, y, z, jitter = 1) => cellularGrad([x, y, z], jitter);
 
 // The integer-hash family: cellular2DInt, cellular2DIntCell, exactCellular2DInt and kin.
 export * from './integer-hash.js';
