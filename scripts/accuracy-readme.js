@@ -34,7 +34,7 @@ function accuracyTable() {
 }
 
 function precisionTable() {
-  const lines = ['| function | float P: a cell in ≤ 256 steps from | repeats every | (cell, fraction) at cell 2^30 |', '|---|---|---|---|'];
+  const lines = ['| function | float P: ≤ 256 steps across a cell from | repeats every | (cell, fraction) at cell 2^30 |', '|---|---|---|---|'];
   for (const [variant, m] of Object.entries(precision.functions)) {
     const periods = [...new Set(m.period)];
     const repeat = periods.length === 1 && periods[0] !== null ? `${periods[0]} cells` : periods.every((p) => p === null) ? 'no period ≤ 2048' : m.period.join(', ');
@@ -82,7 +82,7 @@ one corner of their cell.
 permutation hash repeats every 289 cells. The integer-hash family (\`…Int\`, WebGL2 only)
 hashes the int cell with pcg3d (Jarzynski and Olano, JCGT 2020), and takes the cell and the
 fraction separately, so a point keeps full precision inside its cell at any cell index up to
-±2³¹. Measured on the functions' outputs (\`test/precision.test.js\`):
+±2³¹. Measured on the functions' outputs, F1 or the edge distance (\`test/precision.test.js\`):
 
 ${precisionTable()}
 
