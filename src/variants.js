@@ -3,13 +3,17 @@
 // view can show.
 import * as glsl from './generated/glsl.js';
 
-/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2' | 'cellular2DCell' | 'cellular3DCell' | 'cellular2DEdge' | 'cellular3DEdge' | 'cellular2DGrad' | 'cellular3DGrad' | 'cellularSlice2D'} CellularVariant */
+/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2' | 'cellular2DCell' | 'cellular3DCell' | 'cellular2DEdge' | 'cellular3DEdge' | 'cellular2DGrad' | 'cellular3DGrad'
+ *   | 'cellular2x2Exact' | 'cellular2x2x2Exact'
+ *   | 'cellular2DInt' | 'cellular2x2Int' | 'cellular3DInt' | 'cellular2x2x2Int' | 'cellular2x2ExactInt' | 'cellular2x2x2ExactInt'
+ *   | 'cellularSlice2D'} CellularVariant */
 /** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2' | 'value' | 'cell value' | 'shaded'} CellularOutput */
 
 /**
  * Every cellular function: its GLSL source, whether it takes a vec3, its default jitter,
- * `returns`, the GLSL type of its result (a key of `results`), and where there is one, its
- * configurable counterpart (period, seed and metric) as `configurable: { name, source }`.
+ * `returns`, the GLSL type of its result (a key of `results`), (integerHash) whether it
+ * hashes integer cells, needs WebGL2, and also takes a cell and a fraction, and where there
+ * is one, its configurable counterpart (period, seed and metric) as `configurable: { name, source }`.
  */
 export const variants = Object.freeze({
   cellular2D: Object.freeze({
@@ -34,6 +38,17 @@ export const variants = Object.freeze({
   cellular3DEdge: Object.freeze({ source: glsl.cellular3DEdge, is3D: true, defaultJitter: 1, returns: 'float' }),
   cellular2DGrad: Object.freeze({ source: glsl.cellular2DGrad, is3D: false, defaultJitter: 1, returns: 'cellularGrad2D' }),
   cellular3DGrad: Object.freeze({ source: glsl.cellular3DGrad, is3D: true, defaultJitter: 1, returns: 'cellularGrad3D' }),
+  // The largest jitters at which these 2x2 and 2x2x2 searches still find the exact F1.
+  cellular2x2Exact: Object.freeze({ source: glsl.cellular2x2Exact, is3D: false, defaultJitter: 7 / 12, returns: 'vec2' }),
+  cellular2x2x2Exact: Object.freeze({ source: glsl.cellular2x2x2Exact, is3D: true, defaultJitter: 42 / 107, returns: 'vec2' }),
+  // The integer-hash family (WebGL2 only): pcg3d of the int cell index, no 289-cell period;
+  // each also takes (ivecN cell, vecN fraction).
+  cellular2DInt: Object.freeze({ source: glsl.cellular2DInt, is3D: false, defaultJitter: 1, returns: 'vec2', integerHash: true }),
+  cellular2x2Int: Object.freeze({ source: glsl.cellular2x2Int, is3D: false, defaultJitter: 0.8, returns: 'vec2', integerHash: true }),
+  cellular3DInt: Object.freeze({ source: glsl.cellular3DInt, is3D: true, defaultJitter: 1, returns: 'vec2', integerHash: true }),
+  cellular2x2x2Int: Object.freeze({ source: glsl.cellular2x2x2Int, is3D: true, defaultJitter: 0.8, returns: 'vec2', integerHash: true }),
+  cellular2x2ExactInt: Object.freeze({ source: glsl.cellular2x2ExactInt, is3D: false, defaultJitter: 7 / 12, returns: 'vec2', integerHash: true }),
+  cellular2x2x2ExactInt: Object.freeze({ source: glsl.cellular2x2x2ExactInt, is3D: true, defaultJitter: 42 / 107, returns: 'vec2', integerHash: true }),
   cellularSlice2D: Object.freeze({ source: glsl.cellularSlice2D, is3D: false, defaultJitter: 1, returns: 'vec2' }),
 });
 

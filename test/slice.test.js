@@ -28,7 +28,7 @@ test('the 3x3 search against brute force (5x5 cells)', () => {
   let missF2 = 0;
   for (let n = 0; n < COUNT; n++) {
     const [f1, f2] = cpu.cellularSlice2D(...point(n));
-    const [t1, t2] = cpu.exactCellularSlice2D(...point(n));
+    const [t1, t2] = cpu.exactCellular2D(...point(n), 1, 'cellularSlice2D');
     expect(f1).toBeGreaterThanOrEqual(t1);
     expect(f2).toBeGreaterThanOrEqual(t2);
     if (f1 !== t1) missF1++;

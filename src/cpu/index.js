@@ -1,5 +1,5 @@
-// webgl-cellular/cpu: the cellular functions on the CPU, with float32 semantics, and an
-// exact brute-force search over the same feature points. Works in Node and browsers.
+// webgl-cellular/cpu: the cellular functions on the CPU, with float32 semantics, and
+// an exact brute-force search over the same feature points. Works in Node and browsers.
 import { search2D, search3D } from './search.js';
 import { centredOffset2D, shiftedOffset2D } from './feature-points.js';
 import { periodicSearch2D, periodicSearch3D } from './periodic.js';
@@ -55,8 +55,40 @@ export function cellular2x2x2(x, y, z, jitter = 0.8) {
   return search3D(x, y, z, jitter, 0, 0, 1);
 }
 
-const LAYOUTS_2D = { cellular2D: centredOffset2D, cellular2x2: shiftedOffset2D };
-const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0 };
+/**
+ * cellular2x2Exact on the CPU: cellular2D's feature points over the 2x2 block picked by
+ * P's quadrant; F1 is exact for jitter <= 7/12.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=7/12] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular2x2Exact(x, y, jitter = 7 / 12) {
+  return search2D(x, y, jitter, centredOffset2D, 0, 1, true);
+}
+
+/**
+ * cellular2x2x2Exact on the CPU: cellular3D's feature points over the 2x2x2 block picked
+ * by P's octant; F1 is exact for jitter <= 42/107.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=42/107] in [0, 1]
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+export function cellular2x2x2Exact(x, y, z, jitter = 42 / 107) {
+  return search3D(x, y, z, jitter, 0.5, 0, 1, true);
+}
+
+// The cell and gradient functions search cellular2D's and cellular3D's feature points.
+const LAYOUTS_2D = {
+  cellular2D: centredOffset2D,
+  cellular2x2: shiftedOffset2D,
+  cellular2x2Exact: centredOffset2D,
+  cellular2DCell: centredOffset2D,
+  cellular2DGrad: centredOffset2D,
+};
+const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0, cellular2x2x2Exact: 0.5, cellular3DCell: 0.5, cellular3DGrad: 0.5 };
 
 function unknownLayout(layout, allowed) {
   return new Error(`webgl-cellular: unknown layout ${JSON.stringify(layout)}; use one of ${Object.keys(allowed).join(', ')}`);
@@ -68,11 +100,14 @@ function unknownLayout(layout, allowed) {
  * @param {number} x
  * @param {number} y
  * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular2D' | 'cellular2x2'} [layout='cellular2D'] whose feature points to use
+ * @param {'cellular2D' | 'cellular2x2' | 'cellular2x2Exact' | 'cellular2DCell' | 'cellular2DGrad' | 'cellularSlice2D'} [layout='cellular2D']
+ *   whose feature points to use
  * @returns {[number, number]} [F1, F2]
  */
 export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
-  if (!Object.hasOwn(LAYOUTS_2D, layout)) throw unknownLayout(layout, LAYOUTS_2D);
+  // cellularSlice2D's points also sit off the plane: its own distances, over the same cells.
+  if (layout === 'cellularSlice2D') return sliceSearch2D(x, y, jitter, -2, 2);
+  if (!Object.hasOwn(LAYOUTS_2D, layout)) throw unknownLayout(layout, { ...LAYOUTS_2D, cellularSlice2D: sliceSearch2D });
   return search2D(x, y, jitter, LAYOUTS_2D[layout], -2, 2);
 }
 
@@ -83,7 +118,8 @@ export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
  * @param {number} y
  * @param {number} z
  * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular3D' | 'cellular2x2x2'} [layout='cellular3D'] whose feature points to use
+ * @param {'cellular3D' | 'cellular2x2x2' | 'cellular2x2x2Exact' | 'cellular3DCell' | 'cellular3DGrad'} [layout='cellular3D']
+ *   whose feature points to use
  * @returns {[number, number]} [F1, F2]
  */
 export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
@@ -202,17 +238,6 @@ export function cellularSlice2D(x, y, jitter = 1) {
 }
 
 /**
- * The true F1 and F2 of cellularSlice2D's displaced points (5x5 cells).
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1]
- * @returns {[number, number]}
- */
-export function exactCellularSlice2D(x, y, jitter = 1) {
-  return sliceSearch2D(x, y, jitter, -2, 2);
-}
-
-/**
  * @typedef {object} FractalOptions
  * @property {number} [octaves=4] an integer in [1, 12]
  * @property {number} [lacunarity=2] frequency factor between octaves
@@ -283,3 +308,6 @@ export const cellular2DGrad = (x, y, jitter = 1) => cellularGrad([x, y], jitter)
  * @returns {CellularGradResult}
  */
 export const cellular3DGrad = (x, y, z, jitter = 1) => cellularGrad([x, y, z], jitter);
+
+// The integer-hash family: cellular2DInt, cellular2DIntCell, exactCellular2DInt and kin.
+export * from './integer-hash.js';

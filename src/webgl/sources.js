@@ -21,12 +21,13 @@ export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
 const UNIFORMS = { period: 'u_period', seed: 'u_seed', octaves: 'u_octaves', lacunarity: 'u_lacunarity', gain: 'u_gain' };
 
 /**
- * The function's source (under its metric) and the defines CELLULAR_FUNCTION(P, jitter) and
- * CELLULAR_3D. `values` holds the GLSL of the period (a vec3) and the seed.
+ * The function's source (under its metric) and the defines CELLULAR_FUNCTION(P, jitter),
+ * CELLULAR_3D and CELLULAR_CELLS (the sampler's integer-cell entry point). `values` holds the
+ * GLSL of the period (a vec3) and the seed.
  */
-function functionLines(variant, { configurable = false, metric = 'euclidean' }, values) {
+function functionLines(variant, { configurable = false, metric = 'euclidean', cells = false }, values) {
   const { source, is3D, configurable: counterpart } = variants[variant];
-  const dimension = is3D ? ['#define CELLULAR_3D'] : [];
+  const dimension = [...(is3D ? ['#define CELLULAR_3D'] : []), ...(cells ? ['#define CELLULAR_CELLS'] : [])];
   if (!configurable) return [HEADER + source, `#define CELLULAR_FUNCTION ${variant}`, ...dimension];
   const period = is3D ? values.period : `${values.period}.xy`;
   return [
@@ -122,9 +123,10 @@ export function viewSnippetSource(view) {
 /**
  * Sources of the program that evaluates `variant` at points read from a texture.
  * @param {import('../variants.js').CellularVariant} variant
- * @param {Omit<ProgramFeatures, 'fractal'>} [features]
+ * @param {{ cells?: boolean } & Omit<ProgramFeatures, 'fractal'>} [options] cells: read int
+ *   cells from a second texture and call the integer-hash entry point (cell, fraction)
  */
-export function sampleProgramSources(variant, features = {}) {
-  const fragment = [...functionLines(variant, features, UNIFORMS), programTemplates['parameters.glsl'], programTemplates['sample.frag']].join('\n');
-  return { name: programName(variant, features, 'sampler'), vertex: vertexSource, fragment };
+export function sampleProgramSources(variant, options = {}) {
+  const fragment = [...functionLines(variant, options, UNIFORMS), programTemplates['parameters.glsl'], programTemplates['sample.frag']].join('\n');
+  return { name: programName(variant, options, options.cells ? 'cell sampler' : 'sampler'), vertex: vertexSource, fragment };
 }
