@@ -22,13 +22,16 @@ export const cellular2D = /* glsl */ `// webgl-cellular: cellular2D, 2D cellular
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -127,13 +130,16 @@ export const cellular2x2 = /* glsl */ `// webgl-cellular: cellular2x2, fast 2D c
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -220,13 +226,16 @@ export const cellular2x2x2 = /* glsl */ `// webgl-cellular: cellular2x2x2, fast 
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -323,13 +332,16 @@ export const cellular3D = /* glsl */ `// webgl-cellular: cellular3D, 3D cellular
 #ifndef CELLULAR_HASH_GLSL
 #define CELLULAR_HASH_GLSL
 
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
 
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
 
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
 
@@ -411,6 +423,146 @@ vec2 cellular3D(vec3 P, float jitter) {
 }
 
 vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellularExact2D`, self-contained (helpers included, include-guarded). */
+export const cellularExact2D = /* glsl */ `// webgl-cellular: cellularExact2D, the true F1 and F2 of cellular2D's feature points.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
+// search is ours. Written anew here.
+//
+//   vec2 cellularExact2D(vec2 P)                 jitter 1.0
+//   vec2 cellularExact2D(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the same feature points as cellular2D, searching the 5x5
+// cells around P: a reference for cellular2D's rare F2 misses, and the cost of exactness.
+// Why 5x5 is enough: F2 is at most about 1.71 (P's own point and one neighbour's), and
+// every point three cells away is more than 2.07 away. The search is plain on purpose.
+// Cost: 25 feature points, unvectorised; several times slower than cellular2D.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+#ifndef CELLULAR_EXACT_2D_GLSL
+#define CELLULAR_EXACT_2D_GLSL
+
+vec2 cellularExact2D(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  float f1 = 1e9;
+  float f2 = 1e9;
+  for (int i = -2; i <= 2; i++) {
+    float x = float(i);
+    float hx = cellularPermute(Pi.x + x);
+    for (int j = -2; j <= 2; j++) {
+      float y = float(j);
+      float h = cellularPermute(hx + Pi.y + y);
+      float ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+      float oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+      float dx = Pf.x - (x + 0.5) + jitter * ox;
+      float dy = Pf.y - (y + 0.5) + jitter * oy;
+      float d = dx * dx + dy * dy;
+      f2 = min(f2, max(f1, d));
+      f1 = min(f1, d);
+    }
+  }
+  return sqrt(vec2(f1, f2));
+}
+
+vec2 cellularExact2D(vec2 P) { return cellularExact2D(P, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellularExact3D`, self-contained (helpers included, include-guarded). */
+export const cellularExact3D = /* glsl */ `// webgl-cellular: cellularExact3D, the true F1 and F2 of cellular3D's feature points.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
+// search is ours. Written anew here.
+//
+//   vec2 cellularExact3D(vec3 P)                 jitter 1.0
+//   vec2 cellularExact3D(vec3 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the same feature points as cellular3D, searching the 5x5x5
+// cubes around P: a reference for cellular3D's rare F2 misses, and the cost of exactness.
+// Why 5x5x5 is enough: F2 is at most about 1.93 (P's own point and one neighbour's), and
+// every point three cubes away is more than 2.07 away. The search is plain on purpose.
+// Cost: 125 feature points, unvectorised; several times slower than cellular3D.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+#ifndef CELLULAR_EXACT_3D_GLSL
+#define CELLULAR_EXACT_3D_GLSL
+
+vec2 cellularExact3D(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  float f1 = 1e9;
+  float f2 = 1e9;
+  for (int i = -2; i <= 2; i++) {
+    float x = float(i);
+    float hx = cellularPermute(Pi.x + x);
+    for (int j = -2; j <= 2; j++) {
+      float y = float(j);
+      float hxy = cellularPermute(hx + Pi.y + y);
+      for (int k = -2; k <= 2; k++) {
+        float z = float(k);
+        float h = cellularPermute(hxy + Pi.z + z);
+        float ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+        float oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+        float oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+        float dx = Pc.x - x + jitter * ox;
+        float dy = Pc.y - y + jitter * oy;
+        float dz = Pc.z - z + jitter * oz;
+        float d = dx * dx + dy * dy + dz * dz;
+        f2 = min(f2, max(f1, d));
+        f1 = min(f1, d);
+      }
+    }
+  }
+  return sqrt(vec2(f1, f2));
+}
+
+vec2 cellularExact3D(vec3 P) { return cellularExact3D(P, 1.0); }
 
 #endif
 `;

@@ -1,0 +1,93 @@
+// The GPU harness: M samples/s of full-screen draws of each bench program into one large
+// RGBA32F target, timed on the host around a batch of draws that a 1-pixel readPixels
+// closes, so the clock stops only when the GPU has finished every draw.
+import { createFloatTarget, createProgramFromSources } from '../src/index.js';
+import { vertexSource } from '../src/webgl/sources.js';
+import { benchPrograms } from './gpu-programs.js';
+import { summarise } from './stats.js';
+
+/** Noise units per pixel: cells 32 pixels wide, like a texture seen up close. */
+const SCALE = 1 / 32;
+const OFFSET = [0.37, 0.71];
+const Z = 0.5;
+
+/** What the context says it runs on; the unmasked names where the driver tells them. */
+export function rendererInfo(gl) {
+  const debug = gl.getExtension('WEBGL_debug_renderer_info');
+  return {
+    vendor: gl.getParameter(debug ? debug.UNMASKED_VENDOR_WEBGL : gl.VENDOR),
+    renderer: gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER),
+    version: gl.getParameter(gl.VERSION),
+  };
+}
+
+function prepare(gl, entry, target, vertexArray) {
+  const { program, jitter } = entry;
+  gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+  gl.viewport(0, 0, target.width, target.height);
+  gl.useProgram(program);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_scale'), SCALE);
+  gl.uniform2f(gl.getUniformLocation(program, 'u_offset'), OFFSET[0], OFFSET[1]);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_jitter'), jitter);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_z'), Z);
+  gl.bindVertexArray(vertexArray);
+}
+
+/** Seconds for `draws` full-screen draws, from an idle GPU to the last pixel written. */
+function timeDraws(gl, draws, pixel) {
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, pixel);
+  const start = performance.now();
+  for (let n = 0; n < draws; n++) gl.drawArrays(gl.TRIANGLES, 0, 3);
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, pixel);
+  const seconds = (performance.now() - start) / 1000;
+  if (!Number.isFinite(pixel[0])) throw new Error(`the bench drew a non-finite value (${pixel[0]})`);
+  return seconds;
+}
+
+/**
+ * Times every bench program. Each is warmed up, then given as many draws per timing as
+ * fill `seconds`; the repeats are interleaved (every program once, then again), starting
+ * one program later each round, so drift in the machine's speed lands on all of them.
+ * @param {WebGL2RenderingContext} gl
+ * @param {{ size: number, repeats: number, seconds: number, log?: (line: string) => void }} options
+ */
+export function benchGPU(gl, { size, repeats, seconds, log = () => {} }) {
+  const target = createFloatTarget(gl, size, size);
+  const vertexArray = gl.createVertexArray();
+  const pixel = new Float32Array(4);
+  const entries = benchPrograms().map((entry) => ({
+    ...entry,
+    program: createProgramFromSources(gl, { vertex: vertexSource, fragment: entry.fragment, name: entry.id }),
+    samples: [],
+  }));
+  try {
+    for (const entry of entries) {
+      prepare(gl, entry, target, vertexArray);
+      timeDraws(gl, 2, pixel); // compiles and warms up
+      entry.draws = Math.min(2000, Math.max(3, Math.ceil(seconds / timeDraws(gl, 1, pixel))));
+    }
+    for (let round = 0; round < repeats; round++) {
+      for (let n = 0; n < entries.length; n++) {
+        const entry = entries[(n + round) % entries.length];
+        prepare(gl, entry, target, vertexArray);
+        entry.samples.push((size * size * entry.draws) / timeDraws(gl, entry.draws, pixel) / 1e6);
+      }
+      log(`GPU round ${round + 1}/${repeats} done`);
+    }
+    const error = gl.getError();
+    if (error !== gl.NO_ERROR) throw new Error(`the GPU bench ended with GL error 0x${error.toString(16)}`);
+  } finally {
+    gl.bindVertexArray(null);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.deleteVertexArray(vertexArray);
+    for (const { program } of entries) gl.deleteProgram(program);
+    target.dispose();
+  }
+  return {
+    size,
+    repeats,
+    scale: SCALE,
+    renderer: rendererInfo(gl),
+    rows: entries.map(({ id, label, reference, draws, samples }) => ({ id, label, reference, draws, samples, ...summarise(samples) })),
+  };
+}
