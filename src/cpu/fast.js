@@ -1,0 +1,174 @@
+// The cellular functions on the CPU in plain float64 arithmetic: the same feature points
+// as the float32 reference, read from lookup tables, with the distances in doubles.
+// Several times faster than the reference; use it when speed matters more than matching
+// the GPU bit for bit. For inputs that are float32 values (what a GPU would see), F1 and
+// F2 agree with the reference's to within FAST_AGREEMENT. Other inputs are used at full
+// double precision, so far from the origin they give the noise the float32 functions
+// would give at the nearest float32 point, only without its rounding.
+import { permute } from './float32.js';
+import { centredOffset2D, shiftedOffset2D, offset3D } from './feature-points.js';
+
+/**
+ * The largest |F − F_reference| of the fast functions on float32 inputs, for F1 and F2
+ * alike: four float32 ulps of a distance in [1, 2). The reference rounds each of a
+ * distance's few operations to float32; the test finds at most about 1.5 such ulps.
+ */
+export const FAST_AGREEMENT = 4 * 2 ** -23;
+
+// permute(x) for every x the searches ask for: a cell coordinate (0..288) plus an offset
+// (-1..1), then a hash (0..288) plus a coordinate plus an offset. The hash is an integer
+// polynomial mod 289, exact in float32, so the table holds the reference's values; and a
+// plain integer modulo finds the same cells as the reference's float32 mod289, whose
+// occasional 289 in place of 0 (for some negative multiples of 289) hashes the same.
+const PERMUTE_FROM = -1;
+const PERMUTE = Int32Array.from({ length: 288 + 288 + 1 - PERMUTE_FROM + 1 }, (_, n) => permute(n + PERMUTE_FROM));
+
+const mod289 = (cell) => ((cell % 289) + 289) % 289;
+
+/** Lane `lane` of the feature-point offsets of every hash 0..288, from the reference's formulas. */
+function offsetTable(offsetOf, lane) {
+  const out = new Float64Array(3);
+  return Float64Array.from({ length: 289 }, (_, h) => {
+    offsetOf(h, out);
+    return out[lane];
+  });
+}
+
+const CENTRED_X = offsetTable(centredOffset2D, 0);
+const CENTRED_Y = offsetTable(centredOffset2D, 1);
+const SHIFTED_X = offsetTable(shiftedOffset2D, 0);
+const SHIFTED_Y = offsetTable(shiftedOffset2D, 1);
+const OFFSET_Z = offsetTable(offset3D, 2);
+
+// The searches of src/cpu/search.js, in doubles, with the tables in place of the formulas.
+function search2D(x, y, jitter, offsetX, offsetY, from, to) {
+  const fx = Math.floor(x);
+  const fy = Math.floor(y);
+  const pix = mod289(fx) - PERMUTE_FROM;
+  const piy = mod289(fy) - PERMUTE_FROM;
+  const pfx = x - fx;
+  const pfy = y - fy;
+  let f1 = Infinity;
+  let f2 = Infinity;
+  for (let i = from; i <= to; i++) {
+    const hx = PERMUTE[pix + i] + piy;
+    const cx = pfx - (i + 0.5);
+    for (let j = from; j <= to; j++) {
+      const h = PERMUTE[hx + j];
+      const dx = cx + jitter * offsetX[h];
+      const dy = pfy - (j + 0.5) + jitter * offsetY[h];
+      const d = dx * dx + dy * dy;
+      if (d < f1) {
+        f2 = f1;
+        f1 = d;
+      } else if (d < f2) f2 = d;
+    }
+  }
+  return [Math.sqrt(f1), Math.sqrt(f2)];
+}
+
+// The 3D searches visit cubes nearest first along each axis (P's own, then the side P leans
+// to, then the other) and skip a row of cubes when no point in it can come nearer than the
+// F2 found so far: it cannot change F1 or F2, so the result is the full search's. (Worley's
+// 1996 algorithm prunes so; the GLSL does not, since on a GPU the branch costs more.) The
+// orders are for a search of -1..1 and of 0..1, with P below or above the middle.
+const THREE = [Int8Array.of(0, -1, 1), Int8Array.of(0, 1, -1)];
+const TWO = [Int8Array.of(0, 1), Int8Array.of(1, 0)];
+const REACH_XY = Math.max(...CENTRED_X.map(Math.abs), ...CENTRED_Y.map(Math.abs));
+
+/** The squared distance along one axis from P to the nearest place a point can take. */
+function gapSquared(c, reach) {
+  const gap = Math.abs(c) - reach;
+  return gap > 0 ? gap * gap : 0;
+}
+
+function search3D(x, y, z, jitter, anchor, orders) {
+  const fx = Math.floor(x);
+  const fy = Math.floor(y);
+  const fz = Math.floor(z);
+  const pix = mod289(fx) - PERMUTE_FROM;
+  const piy = mod289(fy) - PERMUTE_FROM;
+  const piz = mod289(fz) - PERMUTE_FROM;
+  const px = x - fx - anchor;
+  const py = y - fy - anchor;
+  const pz = z - fz - anchor;
+  const middle = 0.5 - anchor;
+  const columns = orders[px < middle ? 0 : 1];
+  const rows = orders[py < middle ? 0 : 1];
+  const layers = orders[pz < middle ? 0 : 1];
+  const reachXY = jitter * REACH_XY;
+  let f1 = Infinity;
+  let f2 = Infinity;
+  for (let a = 0; a < columns.length; a++) {
+    const i = columns[a];
+    const cx = px - i;
+    const gx = gapSquared(cx, reachXY);
+    if (gx >= f2) continue;
+    const hx = PERMUTE[pix + i] + piy;
+    for (let b = 0; b < rows.length; b++) {
+      const j = rows[b];
+      const cy = py - j;
+      if (gx + gapSquared(cy, reachXY) >= f2) continue;
+      const hxy = PERMUTE[hx + j] + piz;
+      for (let c = 0; c < layers.length; c++) {
+        const k = layers[c];
+        const h = PERMUTE[hxy + k];
+        const dx = cx + jitter * CENTRED_X[h];
+        const dy = cy + jitter * CENTRED_Y[h];
+        const dz = pz - k + jitter * OFFSET_Z[h];
+        const d = dx * dx + dy * dy + dz * dz;
+        if (d < f1) {
+          f2 = f1;
+          f1 = d;
+        } else if (d < f2) f2 = d;
+      }
+    }
+  }
+  return [Math.sqrt(f1), Math.sqrt(f2)];
+}
+
+/**
+ * cellular2D in float64: F1 and F2 over a 3x3 cell search, within FAST_AGREEMENT of cellular2D.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {[number, number]} [F1, F2]
+ */
+export function fastCellular2D(x, y, jitter = 1) {
+  return search2D(x, y, jitter, CENTRED_X, CENTRED_Y, -1, 1);
+}
+
+/**
+ * cellular2x2 in float64: F1 and F2 over a 2x2 cell search, within FAST_AGREEMENT of cellular2x2.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} [jitter=0.8] in [0, 1]
+ * @returns {[number, number]} [F1, F2]
+ */
+export function fastCellular2x2(x, y, jitter = 0.8) {
+  return search2D(x, y, jitter, SHIFTED_X, SHIFTED_Y, 0, 1);
+}
+
+/**
+ * cellular3D in float64: F1 and F2 over a 3x3x3 cell search, within FAST_AGREEMENT of cellular3D.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
+ * @returns {[number, number]} [F1, F2]
+ */
+export function fastCellular3D(x, y, z, jitter = 1) {
+  return search3D(x, y, z, jitter, 0.5, THREE);
+}
+
+/**
+ * cellular2x2x2 in float64: F1 and F2 over a 2x2x2 cell search, within FAST_AGREEMENT of cellular2x2x2.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=0.8] in [0, 1]
+ * @returns {[number, number]} [F1, F2]
+ */
+export function fastCellular2x2x2(x, y, z, jitter = 0.8) {
+  return search3D(x, y, z, jitter, 0, TWO);
+}
