@@ -11,14 +11,18 @@ const SCALE = 1 / 32;
 const OFFSET = [0.37, 0.71];
 const Z = 0.5;
 
-/** What the context says it runs on; the unmasked names where the driver tells them. */
+/**
+ * What the context runs on. headless-gl's JavaScript layer answers RENDERER with "ANGLE";
+ * the native getParameter at the bottom of its prototype chain gives ANGLE's real string
+ * (backend and device), as browsers do through WEBGL_debug_renderer_info.
+ */
 export function rendererInfo(gl) {
-  const debug = gl.getExtension('WEBGL_debug_renderer_info');
-  return {
-    vendor: gl.getParameter(debug ? debug.UNMASKED_VENDOR_WEBGL : gl.VENDOR),
-    renderer: gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER),
-    version: gl.getParameter(gl.VERSION),
-  };
+  let native = gl;
+  for (let p = Object.getPrototypeOf(gl); p; p = Object.getPrototypeOf(p)) {
+    if (Object.hasOwn(p, 'getParameter')) native = p;
+  }
+  const get = (name) => native.getParameter.call(gl, name);
+  return { vendor: get(gl.VENDOR), renderer: get(gl.RENDERER), version: get(gl.VERSION) };
 }
 
 function prepare(gl, entry, target, vertexArray) {

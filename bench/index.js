@@ -1,0 +1,69 @@
+#!/usr/bin/env node
+// npm run bench: times every cellular function on the GPU (headless-gl, WebGL2) and on the
+// CPU, next to a constant shader, the exact brute force, lygia's worley2 and fastnoise-lite;
+// writes bench/results/<date>-<machine>.json and prints the tables.
+//   --only gpu|cpu    one harness            --size N       GPU target side
+//   --repeats N       interleaved repeats    --seconds S    GPU seconds per timing
+//   --cpu-seconds S   CPU seconds per timing --machine NAME  names the results file
+//   --note TEXT       a word on the machine  --out DIR      where the results file goes
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { cpus, hostname } from 'node:os';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+import createGL from 'gl';
+import { benchGPU, rendererInfo } from './gpu.js';
+import { benchCPU } from './cpu.js';
+import { markdownReport } from './report.js';
+import { lygiaVersion } from './lygia.js';
+
+const SOFTWARE = /llvmpipe|softpipe|swiftshader/i;
+
+const { values: options } = parseArgs({
+  options: {
+    only: { type: 'string' },
+    size: { type: 'string' },
+    repeats: { type: 'string', default: '7' },
+    seconds: { type: 'string' },
+    'cpu-seconds': { type: 'string', default: '0.25' },
+    machine: { type: 'string', default: hostname() },
+    note: { type: 'string', default: '' },
+    out: { type: 'string', default: join(dirname(fileURLToPath(import.meta.url)), 'results') },
+  },
+});
+const number = (name, value) => {
+  const n = Number(value);
+  if (!(n > 0)) throw new Error(`--${name} must be a positive number, got ${value}`);
+  return n;
+};
+const repeats = number('repeats', options.repeats);
+const log = (line) => console.error(line);
+
+const results = {
+  date: new Date().toISOString(),
+  machine: { name: options.machine, cpu: cpus()[0]?.model ?? 'unknown', cores: cpus().length, note: options.note },
+  node: process.versions.node,
+  peers: { lygia: lygiaVersion(), 'fastnoise-lite': createRequire(import.meta.url)('fastnoise-lite/package.json').version },
+};
+
+if (options.only !== 'cpu') {
+  const gl = createGL(1, 1, { createWebGL2Context: true });
+  if (!gl) throw new Error('headless-gl made no WebGL2 context: run with scripts/with-display.js, or see bench/README.md');
+  // A software renderer gets a smaller target, so the bench ends in minutes, not hours.
+  const software = SOFTWARE.test(rendererInfo(gl).renderer);
+  const size = number('size', options.size ?? (software ? 512 : 4096));
+  const seconds = number('seconds', options.seconds ?? (software ? 0.3 : 0.25));
+  log(`GPU: ${rendererInfo(gl).renderer}, ${size}×${size}`);
+  results.gpu = benchGPU(gl, { size, repeats, seconds, log });
+  gl.getExtension('STACKGL_destroy_context')?.destroy();
+}
+if (options.only !== 'gpu') {
+  results.cpu = benchCPU({ repeats, seconds: number('cpu-seconds', options['cpu-seconds']), log });
+}
+
+mkdirSync(options.out, { recursive: true });
+const file = join(options.out, `${results.date.slice(0, 10)}-${options.machine.replace(/[^A-Za-z0-9_.-]+/g, '-')}.json`);
+writeFileSync(file, JSON.stringify(results, null, 2) + '\n');
+console.log(markdownReport(results));
+log(`wrote ${file}`);

@@ -1,0 +1,57 @@
+// Markdown tables of one run's results: what `npm run bench` prints and the README shows.
+import { judgeTargets } from './targets.js';
+
+const fixed = (value, digits) => value.toFixed(digits);
+const ratioOf = (section, row) => {
+  const reference = row.reference && section.rows.find((r) => r.id === row.reference);
+  return reference ? `${fixed(row.median / reference.median, 2)}×` : '—';
+};
+
+function table(section, headers) {
+  const lines = [`| ${headers.join(' | ')} |`, `| ${headers.map((_, n) => (n ? '---:' : '---')).join(' | ')} |`];
+  for (const row of section.rows) {
+    lines.push(`| ${row.label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ±${fixed((row.spread * 100) / 2, 1)}% | ${ratioOf(section, row)} |`);
+  }
+  return lines.join('\n');
+}
+
+/** The run's heading line: date, machine and renderer. */
+export function describeRun(results) {
+  const { date, machine, gpu } = results;
+  const parts = [`${date.slice(0, 10)}`, `${machine.name} (${machine.cpu}, ${machine.cores} cores${machine.note ? `; ${machine.note}` : ''})`];
+  if (gpu) parts.push(`renderer: ${gpu.renderer.renderer}`);
+  return parts.join(' · ');
+}
+
+/** The whole report of one run as markdown. */
+export function markdownReport(results) {
+  const { gpu, cpu } = results;
+  const out = [`**${describeRun(results)}**`, ''];
+  if (gpu) {
+    out.push(
+      `GPU: ${gpu.size}×${gpu.size} RGBA32F target, cells ${1 / gpu.scale} px wide; median of ${gpu.repeats} interleaved repeats; ` +
+        '± is half the range between repeats; × is the ratio to the same function\'s F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).',
+      '',
+      table(gpu, ['GPU program', 'M samples/s', 'spread', '× plain']),
+      '',
+    );
+  }
+  if (cpu) {
+    out.push(
+      `CPU: Node ${results.node}, one thread, a ${Math.sqrt(cpu.points)}² raster of points; median of ${cpu.repeats} interleaved repeats; × is fast over reference.`,
+      '',
+      table(cpu, ['CPU function', 'M samples/s', 'spread', '× reference']),
+      '',
+    );
+  }
+  const targets = judgeTargets(results);
+  if (targets.length) {
+    out.push('| target | ratio | result |', '| --- | ---: | --- |');
+    for (const t of targets) {
+      const result = t.met ? (t.ratio < 1 && !t.differs ? 'met (no measurable difference)' : 'met') : 'missed';
+      out.push(`| ${t.name} | ${fixed(t.ratio, 2)}× | ${result} |`);
+    }
+    out.push('');
+  }
+  return out.join('\n');
+}

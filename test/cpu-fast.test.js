@@ -1,0 +1,29 @@
+// The float64 fast path agrees with the float32 reference to FAST_AGREEMENT.
+import { describe, expect, test } from 'vitest';
+import * as cpu from '../src/cpu/index.js';
+import { variants } from '../src/index.js';
+import { randomPoints } from './random.js';
+
+const POINTS = 20000;
+const CENTRES = [0, 289, -289, 1e4, 1e5];
+const HALF_WIDTH = 8;
+
+describe.each(Object.keys(variants))('fast %s agrees with the float32 reference', (variant) => {
+  const { is3D, defaultJitter } = variants[variant];
+  const components = is3D ? 3 : 2;
+  const fast = cpu[`fast${variant[0].toUpperCase()}${variant.slice(1)}`];
+  const cases = CENTRES.flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
+
+  test.each(cases)('around %d, jitter %d', (centre, jitter) => {
+    const points = randomPoints(Math.abs(centre) * 3 + jitter * 100 + components, POINTS, components, centre, HALF_WIDTH);
+    let max = 0;
+    for (let n = 0; n < POINTS; n++) {
+      const p = points.subarray(n * components, (n + 1) * components);
+      const [r1, r2] = cpu[variant](...p, jitter);
+      const [f1, f2] = fast(...p, jitter);
+      max = Math.max(max, Math.abs(f1 - r1), Math.abs(f2 - r2));
+    }
+    console.log(`fast ${variant} around ${centre}, jitter ${jitter}: ${POINTS} points, max |ΔF| ${max.toExponential(2)}`);
+    expect(max).toBeLessThanOrEqual(cpu.FAST_AGREEMENT);
+  });
+});

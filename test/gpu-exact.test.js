@@ -1,0 +1,74 @@
+// The brute-force GLSL (cellularExact2D/3D) matches the CPU's exact search, and the 3x3
+// functions' F1 matches its F1: the bench's "exact" rows compute what they claim.
+import { afterAll, describe, expect, test } from 'vitest';
+import { createFloatTarget, createProgramFromSources } from '../src/index.js';
+import { cellularExact2D, cellularExact3D, cellular2D, cellular3D } from '../src/generated/glsl.js';
+import { vertexSource } from '../src/webgl/sources.js';
+import * as cpu from '../src/cpu/index.js';
+import { benchFragment } from '../bench/gpu-programs.js';
+import { webgl2 } from './gl.js';
+
+const SIDE = 64;
+const SCALE = 1 / 16; // a power of two: P = pixel centre × scale + offset rounds once, as on the CPU
+const TOLERANCE = 1e-5;
+const Z = 0.375;
+const f32 = Math.fround;
+
+let target;
+afterAll(() => target?.dispose());
+
+/** vec4(F1, F2, 0, 1) of `call` at every pixel of the target. */
+function render(source, call, is3D, offset, jitter) {
+  const gl = webgl2();
+  target ??= createFloatTarget(gl, SIDE, SIDE);
+  const fragment = benchFragment({ source, is3D, value: call, defines: ['#define CELLULAR_COLOR(value) vec4(value, 0.0, 1.0)'] });
+  const program = createProgramFromSources(gl, { vertex: vertexSource, fragment, name: call });
+  const vertexArray = gl.createVertexArray();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
+  gl.viewport(0, 0, SIDE, SIDE);
+  gl.useProgram(program);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_scale'), SCALE);
+  gl.uniform2f(gl.getUniformLocation(program, 'u_offset'), offset, offset);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_jitter'), jitter);
+  gl.uniform1f(gl.getUniformLocation(program, 'u_z'), Z);
+  gl.bindVertexArray(vertexArray);
+  gl.drawArrays(gl.TRIANGLES, 0, 3);
+  gl.bindVertexArray(null);
+  gl.deleteVertexArray(vertexArray);
+  gl.deleteProgram(program);
+  const pixels = target.read();
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  return pixels;
+}
+
+describe.each([
+  ['cellularExact2D', cellularExact2D, cellular2D, false],
+  ['cellularExact3D', cellularExact3D, cellular3D, true],
+])('%s on the GPU', (name, source, fastSource, is3D) => {
+  const exact = is3D ? cpu.exactCellular3D : cpu.exactCellular2D;
+  const cases = [0, 289, -289, 1e4].flatMap((offset) => [0.5, 1].map((jitter) => [offset, jitter]));
+
+  test.each(cases)('matches the CPU brute force from offset %d, jitter %d', (offset, jitter) => {
+    const gpu = render(source, `${name}(P, jitter)`, is3D, offset, jitter);
+    let max = 0;
+    for (let n = 0; n < SIDE * SIDE; n++) {
+      const x = f32(((n % SIDE) + 0.5) * SCALE + offset);
+      const y = f32((Math.floor(n / SIDE) + 0.5) * SCALE + offset);
+      const [f1, f2] = is3D ? exact(x, y, Z, jitter) : exact(x, y, jitter);
+      max = Math.max(max, Math.abs(gpu[4 * n] - f1), Math.abs(gpu[4 * n + 1] - f2));
+    }
+    console.log(`${name} from ${offset}, jitter ${jitter}: ${SIDE * SIDE} pixels, max |ΔF| ${max.toExponential(2)}`);
+    expect(max).toBeLessThanOrEqual(TOLERANCE);
+  });
+
+  test('gives the 3x3 function\'s F1 exactly, and an F2 never larger', () => {
+    const fast = name.replace('Exact', '');
+    const both = `${fastSource}\n${source}`;
+    const a = render(both, `${name}(P, jitter)`, is3D, 3.25, 1);
+    const b = render(both, `${fast}(P, jitter)`, is3D, 3.25, 1);
+    for (let n = 0; n < SIDE * SIDE; n++) {
+      expect(a[4 * n]).toBe(b[4 * n]);
+      expect(a[4 * n + 1]).toBeLessThanOrEqual(b[4 * n + 1]);
+    }
+  });
+});
