@@ -6,16 +6,15 @@ import * as cpu from '../src/cpu/index.js';
 import { variants } from '../src/index.js';
 import { summarise } from './stats.js';
 
-const SIDE = 256;
 const SCALE = 1 / 32;
 const Z = 0.5;
 
-/** The pixel centres of a SIDE × SIDE image, cells 32 pixels wide, as x, y, z triples. */
-function raster() {
-  const points = new Float64Array(SIDE * SIDE * 3);
-  for (let n = 0; n < SIDE * SIDE; n++) {
-    points[3 * n] = ((n % SIDE) + 0.5) * SCALE;
-    points[3 * n + 1] = (Math.floor(n / SIDE) + 0.5) * SCALE;
+/** The pixel centres of a side × side image, cells 32 pixels wide, as x, y, z triples. */
+function raster(side) {
+  const points = new Float64Array(side * side * 3);
+  for (let n = 0; n < side * side; n++) {
+    points[3 * n] = ((n % side) + 0.5) * SCALE;
+    points[3 * n + 1] = (Math.floor(n / side) + 0.5) * SCALE;
     points[3 * n + 2] = Z;
   }
   return points;
@@ -69,10 +68,10 @@ export function cpuCases() {
 /**
  * Times every CPU case: a warm-up pass, as many passes over the raster as fill `seconds`,
  * then `repeats` interleaved rounds.
- * @param {{ repeats: number, seconds: number, log?: (line: string) => void }} options
+ * @param {{ repeats: number, seconds: number, side?: number, log?: (line: string) => void }} options
  */
-export function benchCPU({ repeats, seconds, log = () => {} }) {
-  const points = raster();
+export function benchCPU({ repeats, seconds, side = 256, log = () => {} }) {
+  const points = raster(side);
   const count = points.length / 3;
   const cases = cpuCases().map((entry) => ({ ...entry, samples: [] }));
   const time = ({ loop, noise }, passes) => {

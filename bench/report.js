@@ -10,7 +10,7 @@ const ratioOf = (section, row) => {
 function table(section, headers) {
   const lines = [`| ${headers.join(' | ')} |`, `| ${headers.map((_, n) => (n ? '---:' : '---')).join(' | ')} |`];
   for (const row of section.rows) {
-    lines.push(`| ${row.label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ±${fixed((row.spread * 100) / 2, 1)}% | ${ratioOf(section, row)} |`);
+    lines.push(`| ${row.label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ${fixed(row.spread * 100, 1)}% | ${ratioOf(section, row)} |`);
   }
   return lines.join('\n');
 }
@@ -30,7 +30,7 @@ export function markdownReport(results) {
   if (gpu) {
     out.push(
       `GPU: ${gpu.size}×${gpu.size} RGBA32F target, cells ${1 / gpu.scale} px wide; median of ${gpu.repeats} interleaved repeats; ` +
-        '± is half the range between repeats; × is the ratio to the same function\'s F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).',
+        'spread is the interquartile range over the median; × is the ratio to the same function\'s F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).',
       '',
       table(gpu, ['GPU program', 'M samples/s', 'spread', '× plain']),
       '',
@@ -46,10 +46,10 @@ export function markdownReport(results) {
   }
   const targets = judgeTargets(results);
   if (targets.length) {
-    out.push('| target | ratio | result |', '| --- | ---: | --- |');
+    out.push('| target | ratio | noise | result |', '| --- | ---: | ---: | --- |');
     for (const t of targets) {
-      const result = t.met ? (t.ratio < 1 && !t.differs ? 'met (no measurable difference)' : 'met') : 'missed';
-      out.push(`| ${t.name} | ${fixed(t.ratio, 2)}× | ${result} |`);
+      const result = t.met ? (t.ratio < t.goal ? 'met: no measurable difference' : 'met') : 'missed';
+      out.push(`| ${t.name} | ${fixed(t.ratio, 2)}× | ±${fixed(t.noise * 100, 1)}% | ${result} |`);
     }
     out.push('');
   }

@@ -8,9 +8,20 @@ export function median(values) {
   return sorted.length % 2 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
 }
 
-/** (max − min) / median: how far apart repeats of the same measurement land. */
+/** The q-quantile of sorted values, interpolating between neighbours. */
+function quantile(sorted, q) {
+  const at = (sorted.length - 1) * q;
+  const below = Math.floor(at);
+  return sorted[below] + (sorted[Math.min(below + 1, sorted.length - 1)] - sorted[below]) * (at - below);
+}
+
+/**
+ * The interquartile range over the median: how far apart repeats of the same measurement
+ * land. Robust to the odd repeat that another process on the machine slowed down.
+ */
 export function spread(values) {
-  return (Math.max(...values) - Math.min(...values)) / median(values);
+  const sorted = [...values].sort((a, b) => a - b);
+  return (quantile(sorted, 0.75) - quantile(sorted, 0.25)) / median(values);
 }
 
 /** { median, spread } of repeated throughputs. */
@@ -25,5 +36,5 @@ export function summarise(values) {
 export function compare(a, b) {
   const ratio = a.median / b.median;
   const noise = Math.max(a.spread, b.spread);
-  return { ratio, differs: Math.abs(ratio - 1) > noise };
+  return { ratio, noise, differs: Math.abs(ratio - 1) > noise };
 }

@@ -9,13 +9,13 @@ const row = (section, id) => {
 };
 
 function verdict(name, a, b, goal) {
-  const { ratio, differs } = compare(a, b);
+  const { ratio, noise, differs } = compare(a, b);
   // A goal of at most "as fast as" is also met when the two cannot be told apart.
   const met = ratio >= goal || (goal <= 1 && !differs);
-  return { name, ratio, goal, differs, met, a: a.id, b: b.id };
+  return { name, ratio, noise, goal, differs, met, a: a.id, b: b.id };
 }
 
-/** [{ name, ratio, goal, differs, met, a, b }] for every target the results can judge. */
+/** [{ name, ratio, noise, goal, differs, met, a, b }] for every target the results can judge. */
 export function judgeTargets({ gpu, cpu }) {
   const targets = [];
   if (gpu) {

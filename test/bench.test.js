@@ -1,0 +1,83 @@
+// The bench harness runs and reports what it measured (tiny sizes: structure, not speed;
+// speed is for npm run bench). And the README's tables are the results files' own.
+import { existsSync, readFileSync } from 'node:fs';
+import { describe, expect, test } from 'vitest';
+import { renderProgramSources, variants, outputs } from '../src/index.js';
+import { benchPrograms } from '../bench/gpu-programs.js';
+import { benchGPU } from '../bench/gpu.js';
+import { benchCPU } from '../bench/cpu.js';
+import { markdownReport } from '../bench/report.js';
+import { judgeTargets } from '../bench/targets.js';
+import { compare, median, spread } from '../bench/stats.js';
+import { benchmarkSection, latestResults, readmePath } from '../bench/readme.js';
+import { webgl2 } from './gl.js';
+
+describe('bench statistics', () => {
+  test('median and spread', () => {
+    expect(median([3, 1, 2])).toBe(2);
+    expect(median([4, 1, 3, 2])).toBe(2.5);
+    expect(spread([90, 95, 100, 105, 110])).toBeCloseTo(0.1);
+  });
+
+  test('a difference inside the spread of repeats is no difference', () => {
+    expect(compare({ median: 102, spread: 0.05 }, { median: 100, spread: 0.01 }).differs).toBe(false);
+    expect(compare({ median: 110, spread: 0.05 }, { median: 100, spread: 0.01 }).differs).toBe(true);
+  });
+});
+
+describe('bench programs', () => {
+  const programs = benchPrograms();
+
+  test('the plain rows are exactly what createCellularRenderer draws', () => {
+    for (const variant of Object.keys(variants)) {
+      for (const output of Object.keys(outputs)) {
+        expect(programs.find((p) => p.id === `${variant} ${output}`).fragment).toBe(renderProgramSources(variant, output).fragment);
+      }
+    }
+  });
+
+  test('ids are unique and every reference names a row', () => {
+    const ids = new Set(programs.map((p) => p.id));
+    expect(ids.size).toBe(programs.length);
+    for (const { reference } of programs) if (reference) expect(ids.has(reference)).toBe(true);
+  });
+});
+
+describe('bench harness, tiny run', () => {
+  const gpu = benchGPU(webgl2(), { size: 8, repeats: 2, seconds: 1e-4 });
+  const cpu = benchCPU({ repeats: 2, seconds: 1e-4, side: 8 });
+  const results = { date: new Date().toISOString(), machine: { name: 'test', cpu: 'test', cores: 1, note: '' }, node: process.versions.node, gpu, cpu };
+
+  test('every GPU program was timed each round, with a renderer string', () => {
+    expect(gpu.rows.length).toBe(benchPrograms().length);
+    expect(gpu.renderer.renderer).toMatch(/\S/);
+    for (const row of gpu.rows) {
+      expect(row.samples).toHaveLength(2);
+      expect(row.draws).toBeGreaterThanOrEqual(3);
+      expect(row.median).toBeGreaterThan(0);
+      expect(Number.isFinite(row.median)).toBe(true);
+    }
+    expect(webgl2().getError()).toBe(webgl2().NO_ERROR);
+  });
+
+  test('every CPU case was timed each round, fastnoise-lite included', () => {
+    expect(cpu.rows.map((r) => r.id)).toEqual(expect.arrayContaining(['cellular2D fast', 'cellular3D reference', 'fastnoise-lite 2D', 'fastnoise-lite 3D']));
+    for (const row of cpu.rows) {
+      expect(row.samples).toHaveLength(2);
+      expect(row.median).toBeGreaterThan(0);
+    }
+  });
+
+  test('the report has a row for every measurement and a verdict for every target', () => {
+    const report = markdownReport(results);
+    for (const row of [...gpu.rows, ...cpu.rows]) expect(report).toContain(`| ${row.label} |`);
+    const targets = judgeTargets(results);
+    expect(targets).toHaveLength(8);
+    for (const t of targets) expect(report).toContain(`| ${t.name} |`);
+  });
+});
+
+test.runIf(latestResults().length > 0)('the README shows the latest results, as generated', () => {
+  expect(existsSync(readmePath)).toBe(true);
+  expect(readFileSync(readmePath, 'utf8')).toContain(benchmarkSection());
+});
