@@ -1,5 +1,6 @@
 // Markdown tables of one run's results: what `npm run bench` prints and the README shows.
 import { judgeTargets } from './targets.js';
+import { summarise } from './stats.js';
 
 const fixed = (value, digits) => value.toFixed(digits);
 const ratioOf = (section, row) => {
@@ -9,7 +10,7 @@ const ratioOf = (section, row) => {
 
 function table(section, headers) {
   const lines = [`| ${headers.join(' | ')} |`, `| ${headers.map((_, n) => (n ? '---:' : '---')).join(' | ')} |`];
-  for (const row of section.rows) {
+  for (const row of section.rows.map((r) => ({ ...r, ...summarise(r.samples) }))) {
     lines.push(`| ${row.label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ${fixed(row.spread * 100, 1)}% | ${ratioOf(section, row)} |`);
   }
   return lines.join('\n');
@@ -48,7 +49,7 @@ export function markdownReport(results) {
   if (targets.length) {
     out.push('| target | ratio | noise | result |', '| --- | ---: | ---: | --- |');
     for (const t of targets) {
-      const result = t.met ? (t.ratio < t.goal ? 'met: no measurable difference' : 'met') : 'missed';
+      const result = t.goal <= 1 && !t.differs ? 'met: no measurable difference' : t.met ? 'met' : 'missed';
       out.push(`| ${t.name} | ${fixed(t.ratio, 2)}× | ±${fixed(t.noise * 100, 1)}% | ${result} |`);
     }
     out.push('');

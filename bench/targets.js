@@ -1,11 +1,11 @@
 // The issue's targets, judged from one run's results. A difference smaller than the spread
 // between repeats of the same program counts as no difference.
-import { compare } from './stats.js';
+import { compare, summarise } from './stats.js';
 
 const row = (section, id) => {
   const found = section.rows.find((r) => r.id === id);
   if (!found) throw new Error(`the results have no row "${id}"`);
-  return found;
+  return { ...found, ...summarise(found.samples) };
 };
 
 function verdict(name, a, b, goal) {

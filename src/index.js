@@ -1,6 +1,7 @@
 // webgl-cellular: cellular (Worley) noise for WebGL2. The GLSL snippets by name, and the
 // helpers that build WebGL2 programs around them. The CPU reference is webgl-cellular/cpu.
 export { cellular2D, cellular2x2, cellular3D, cellular2x2x2 } from './generated/glsl.js';
+export { cellularExact2D, cellularExact3D } from './generated/glsl.js';
 export { variants, outputs } from './variants.js';
 export { CellularError } from './checks.js';
 export { createProgramFromSources } from './webgl/program.js';
