@@ -54,7 +54,8 @@ function fastNoiseLite(dimensions) {
 /** Every CPU case: { id, label, reference, noise, loop }. */
 export function cpuCases() {
   const cases = [];
-  for (const [variant, { is3D, defaultJitter }] of Object.entries(variants)) {
+  for (const variant of ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2']) {
+    const { is3D, defaultJitter } = variants[variant];
     const fast = `fast${variant[0].toUpperCase()}${variant.slice(1)}`;
     const args = is3D ? `x, y, z, ${defaultJitter}` : `x, y, ${defaultJitter}`;
     const loop = () => makeLoop(`const F = noise(${args}); sink += F[0] + F[1];`);

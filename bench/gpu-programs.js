@@ -2,10 +2,14 @@
 // different CELLULAR_VALUE, so they differ in the noise function alone: the plain rows are
 // exactly what createCellularRenderer draws, and the others change one thing each.
 import { renderProgramSources, variants, outputs } from '../src/index.js';
-import { cellularExact2D, cellularExact3D, programTemplates } from '../src/generated/glsl.js';
+import { cellular2DBruteForce, cellular3DBruteForce, programTemplates } from '../src/generated/glsl.js';
 import { lygiaWorley } from './lygia.js';
 
 const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
+
+/** The four functions of the source document's table, each timed through every distance output. */
+const FUNCTIONS = ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'];
+const DISTANCES = ['F1', 'F2', 'F2-F1', 'F1*F2'];
 
 /** The output every comparison row uses: it needs both F1 and F2, so neither is dead code. */
 export const COMPARED_OUTPUT = 'F2-F1';
@@ -31,8 +35,9 @@ const shown = (call) => `${outputs[COMPARED_OUTPUT]}(${call})`;
 export function benchPrograms() {
   const programs = [];
   const plainId = (variant) => `${variant} ${COMPARED_OUTPUT}`;
-  for (const [variant, { is3D, defaultJitter }] of Object.entries(variants)) {
-    for (const output of Object.keys(outputs)) {
+  for (const variant of FUNCTIONS) {
+    const { is3D, defaultJitter } = variants[variant];
+    for (const output of DISTANCES) {
       programs.push({
         id: `${variant} ${output}`,
         label: `${variant}, ${output}`,
@@ -51,9 +56,21 @@ export function benchPrograms() {
       fragment: benchFragment({ source: variants[variant].source, is3D, value: shown(`${variant}(P, ${defaultJitter.toFixed(1)})`) }),
     });
   }
+  // The catalogue's other F1/F2 functions, each next to the function it varies.
+  for (const [variant, { is3D, defaultJitter, returns }] of Object.entries(variants)) {
+    if (FUNCTIONS.includes(variant) || returns !== 'vec2') continue;
+    programs.push({
+      id: plainId(variant),
+      label: `${variant}, ${COMPARED_OUTPUT}`,
+      is3D,
+      jitter: defaultJitter,
+      reference: plainId(variant.replace(/Exact|Int/g, '')),
+      fragment: renderProgramSources(variant, COMPARED_OUTPUT).fragment,
+    });
+  }
   for (const [name, source, is3D, reference] of [
-    ['cellularExact2D', cellularExact2D, false, 'cellular2D'],
-    ['cellularExact3D', cellularExact3D, true, 'cellular3D'],
+    ['cellular2DBruteForce', cellular2DBruteForce, false, 'cellular2D'],
+    ['cellular3DBruteForce', cellular3DBruteForce, true, 'cellular3D'],
   ]) {
     programs.push({
       id: name,

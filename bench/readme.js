@@ -16,7 +16,7 @@ const END = '<!-- end of benchmarks -->';
 /** The latest results of each machine, runs with a GPU on real hardware first. */
 export function latestResults() {
   const latest = new Map();
-  for (const file of readdirSync(resultsDir).filter((f) => f.endsWith('.json')).sort()) {
+  for (const file of readdirSync(resultsDir).filter((f) => /^\d{4}-\d{2}-\d{2}-.+\.json$/.test(f)).sort()) {
     const results = JSON.parse(readFileSync(join(resultsDir, file), 'utf8'));
     const previous = latest.get(results.machine.name);
     if (!previous || previous.date < results.date) latest.set(results.machine.name, results);
@@ -33,7 +33,7 @@ export function benchmarkSection() {
     '## Benchmarks',
     '',
     '`npm run bench` times every function on the GPU through headless-gl and on the CPU, next to a constant shader ' +
-      '(the harness floor), the exact brute-force search (`cellularExact2D`, `cellularExact3D`), lygia\'s `worley2` ' +
+      '(the harness floor), the exact brute-force search (`cellular2DBruteForce`, `cellular3DBruteForce`), lygia\'s `worley2` ' +
       '(read from the `lygia` package at bench time; Prosperity or Patron License) and fastnoise-lite. ' +
       'Each run writes `bench/results/<date>-<machine>.json`; these tables are generated from the latest of each machine. ' +
       'Absolute GPU figures mean something only on a real GPU; on a software renderer, read the ratios.',

@@ -2,7 +2,7 @@
 // speed is for npm run bench). And the README's tables are the results files' own.
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
-import { renderProgramSources, variants, outputs } from '../src/index.js';
+import { renderProgramSources } from '../src/index.js';
 import { benchPrograms } from '../bench/gpu-programs.js';
 import { benchGPU } from '../bench/gpu.js';
 import { benchCPU } from '../bench/cpu.js';
@@ -29,8 +29,8 @@ describe('bench programs', () => {
   const programs = benchPrograms();
 
   test('the plain rows are exactly what createCellularRenderer draws', () => {
-    for (const variant of Object.keys(variants)) {
-      for (const output of Object.keys(outputs)) {
+    for (const variant of ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2']) {
+      for (const output of ['F1', 'F2', 'F2-F1', 'F1*F2']) {
         expect(programs.find((p) => p.id === `${variant} ${output}`).fragment).toBe(renderProgramSources(variant, output).fragment);
       }
     }

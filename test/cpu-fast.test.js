@@ -8,7 +8,7 @@ const POINTS = 20000;
 const CENTRES = [0, 289, -289, 1e4, 1e5];
 const HALF_WIDTH = 8;
 
-describe.each(Object.keys(variants))('fast %s agrees with the float32 reference', (variant) => {
+describe.each(['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'])('fast %s agrees with the float32 reference', (variant) => {
   const { is3D, defaultJitter } = variants[variant];
   const components = is3D ? 3 : 2;
   const fast = cpu[`fast${variant[0].toUpperCase()}${variant.slice(1)}`];

@@ -75,7 +75,7 @@ describe('render', () => {
     [{ jitter: -0.1 }, /jitter must be in \[0, 1\], got -0.1/],
     [{ z: -Infinity }, /z must be a finite number, got -Infinity/],
     [{ target: {} }, /target must be a float target made by createFloatTarget on the same context/],
-    [{ zoom: 2 }, /unknown option "zoom" for render; allowed: scale, offset, jitter, z, target/],
+    [{ zoom: 2 }, /unknown option "zoom" for render; allowed: scale, offset, jitter, z, contrast, invert, target/],
   ])('rejects %o', (params, message) => {
     const r = renderer();
     const gl = webgl2();

@@ -1,9 +1,9 @@
-// webgl-cellular: cellularExact3D, the true F1 and F2 of cellular3D's feature points.
+// webgl-cellular: cellular3DBruteForce, the true F1 and F2 of cellular3D's feature points.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
 // search is ours. Written anew here.
 //
-//   vec2 cellularExact3D(vec3 P)                 jitter 1.0
-//   vec2 cellularExact3D(vec3 P, float jitter)   jitter in [0, 1]
+//   vec2 cellular3DBruteForce(vec3 P)                 jitter 1.0
+//   vec2 cellular3DBruteForce(vec3 P, float jitter)   jitter in [0, 1]
 //
 // Returns vec2(F1, F2) over the same feature points as cellular3D, searching the 5x5x5
 // cubes around P: a reference for cellular3D's rare F2 misses, and the cost of exactness.
@@ -11,10 +11,10 @@
 // every point three cubes away is more than 2.07 away. The search is plain on purpose.
 // Cost: 125 feature points, unvectorised; several times slower than cellular3D.
 #include "cellular-hash.glsl"
-#ifndef CELLULAR_EXACT_3D_GLSL
-#define CELLULAR_EXACT_3D_GLSL
+#ifndef CELLULAR_3D_BRUTE_FORCE_GLSL
+#define CELLULAR_3D_BRUTE_FORCE_GLSL
 
-vec2 cellularExact3D(vec3 P, float jitter) {
+vec2 cellular3DBruteForce(vec3 P, float jitter) {
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
   float f1 = 1e9;
@@ -43,6 +43,6 @@ vec2 cellularExact3D(vec3 P, float jitter) {
   return sqrt(vec2(f1, f2));
 }
 
-vec2 cellularExact3D(vec3 P) { return cellularExact3D(P, 1.0); }
+vec2 cellular3DBruteForce(vec3 P) { return cellular3DBruteForce(P, 1.0); }
 
 #endif

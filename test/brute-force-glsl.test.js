@@ -1,8 +1,8 @@
-// The brute-force GLSL (cellularExact2D/3D) matches the CPU's exact search, and the 3x3
+// The brute-force GLSL (cellular2DBruteForce, cellular3DBruteForce) matches the CPU's exact search, and the 3x3
 // functions' F1 matches its F1: the bench's "exact" rows compute what they claim.
 import { afterAll, describe, expect, test } from 'vitest';
 import { createFloatTarget, createProgramFromSources } from '../src/index.js';
-import { cellularExact2D, cellularExact3D, cellular2D, cellular3D } from '../src/generated/glsl.js';
+import { cellular2DBruteForce, cellular3DBruteForce, cellular2D, cellular3D } from '../src/generated/glsl.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import * as cpu from '../src/cpu/index.js';
 import { benchFragment } from '../bench/gpu-programs.js';
@@ -42,8 +42,8 @@ function render(source, call, is3D, offset, jitter) {
 }
 
 describe.each([
-  ['cellularExact2D', cellularExact2D, cellular2D, false],
-  ['cellularExact3D', cellularExact3D, cellular3D, true],
+  ['cellular2DBruteForce', cellular2DBruteForce, cellular2D, false],
+  ['cellular3DBruteForce', cellular3DBruteForce, cellular3D, true],
 ])('%s on the GPU', (name, source, fastSource, is3D) => {
   const exact = is3D ? cpu.exactCellular3D : cpu.exactCellular2D;
   const cases = [0, 289, -289, 1e4].flatMap((offset) => [0.5, 1].map((jitter) => [offset, jitter]));
@@ -62,7 +62,7 @@ describe.each([
   });
 
   test('gives the 3x3 function\'s F1 exactly, and an F2 never larger', () => {
-    const fast = name.replace('Exact', '');
+    const fast = name.replace('BruteForce', '');
     const both = `${fastSource}\n${source}`;
     const a = render(both, `${name}(P, jitter)`, is3D, 3.25, 1);
     const b = render(both, `${fast}(P, jitter)`, is3D, 3.25, 1);

@@ -1,9 +1,9 @@
-// webgl-cellular: cellularExact2D, the true F1 and F2 of cellular2D's feature points.
+// webgl-cellular: cellular2DBruteForce, the true F1 and F2 of cellular2D's feature points.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
 // search is ours. Written anew here.
 //
-//   vec2 cellularExact2D(vec2 P)                 jitter 1.0
-//   vec2 cellularExact2D(vec2 P, float jitter)   jitter in [0, 1]
+//   vec2 cellular2DBruteForce(vec2 P)                 jitter 1.0
+//   vec2 cellular2DBruteForce(vec2 P, float jitter)   jitter in [0, 1]
 //
 // Returns vec2(F1, F2) over the same feature points as cellular2D, searching the 5x5
 // cells around P: a reference for cellular2D's rare F2 misses, and the cost of exactness.
@@ -11,10 +11,10 @@
 // every point three cells away is more than 2.07 away. The search is plain on purpose.
 // Cost: 25 feature points, unvectorised; several times slower than cellular2D.
 #include "cellular-hash.glsl"
-#ifndef CELLULAR_EXACT_2D_GLSL
-#define CELLULAR_EXACT_2D_GLSL
+#ifndef CELLULAR_2D_BRUTE_FORCE_GLSL
+#define CELLULAR_2D_BRUTE_FORCE_GLSL
 
-vec2 cellularExact2D(vec2 P, float jitter) {
+vec2 cellular2DBruteForce(vec2 P, float jitter) {
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   float f1 = 1e9;
@@ -37,6 +37,6 @@ vec2 cellularExact2D(vec2 P, float jitter) {
   return sqrt(vec2(f1, f2));
 }
 
-vec2 cellularExact2D(vec2 P) { return cellularExact2D(P, 1.0); }
+vec2 cellular2DBruteForce(vec2 P) { return cellular2DBruteForce(P, 1.0); }
 
 #endif
