@@ -1,6 +1,6 @@
 // Markdown tables of one run's results: what `npm run bench` prints and the README shows.
 import { judgeTargets } from './targets.js';
-import { summarise } from './stats.js';
+import { compare, summarise } from './stats.js';
 
 const fixed = (value, digits) => value.toFixed(digits);
 const ratioOf = (section, row) => {
@@ -8,10 +8,17 @@ const ratioOf = (section, row) => {
   return reference ? `${fixed(row.median / reference.median, 2)}×` : '—';
 };
 
+// A GPU row no slower than the constant shader measures the harness (pixel output), not its noise.
+function atFloor(section, row) {
+  const floor = section.rows.find((r) => r.id === 'constant');
+  return floor && row.id !== floor.id && !compare(summarise(row.samples), summarise(floor.samples)).differs;
+}
+
 function table(section, headers) {
   const lines = [`| ${headers.join(' | ')} |`, `| ${headers.map((_, n) => (n ? '---:' : '---')).join(' | ')} |`];
   for (const row of section.rows.map((r) => ({ ...r, ...summarise(r.samples) }))) {
-    lines.push(`| ${row.label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ${fixed(row.spread * 100, 1)}% | ${ratioOf(section, row)} |`);
+    const label = atFloor(section, row) ? `${row.label} (at the floor)` : row.label;
+    lines.push(`| ${label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ${fixed(row.spread * 100, 1)}% | ${ratioOf(section, row)} |`);
   }
   return lines.join('\n');
 }
@@ -31,7 +38,7 @@ export function markdownReport(results) {
   if (gpu) {
     out.push(
       `GPU: ${gpu.size}×${gpu.size} RGBA32F target, cells ${1 / gpu.scale} px wide; median of ${gpu.repeats} interleaved repeats; ` +
-        'spread is the interquartile range over the median; × is the ratio to the same function\'s F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).',
+        'spread is the interquartile range over the median; "at the floor": no slower than the constant shader, so bound by the harness, not the noise; × is the ratio to the same function\'s F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).',
       '',
       table(gpu, ['GPU program', 'M samples/s', 'spread', '× plain']),
       '',
