@@ -37,12 +37,43 @@ function prepare(gl, entry, target, vertexArray) {
   gl.bindVertexArray(vertexArray);
 }
 
+/**
+ * An RGBA8 target: a quarter of RGBA32F's bytes per pixel, to tell a GPU whose pixel output
+ * limits the bench (the constant shader gets faster) from one whose shading does.
+ */
+function createByteTarget(gl, size) {
+  const texture = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, size, size);
+  const framebuffer = gl.createFramebuffer();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  return {
+    width: size,
+    height: size,
+    framebuffer,
+    pixel: new Uint8Array(4),
+    type: gl.UNSIGNED_BYTE,
+    dispose() {
+      gl.deleteFramebuffer(framebuffer);
+      gl.deleteTexture(texture);
+    },
+  };
+}
+
+function createTarget(gl, size, format) {
+  if (format === 'rgba8') return createByteTarget(gl, size);
+  if (format !== 'rgba32f') throw new Error(`the target format must be rgba32f or rgba8, got ${format}`);
+  return { ...createFloatTarget(gl, size, size), pixel: new Float32Array(4), type: gl.FLOAT };
+}
+
 /** Seconds for `draws` full-screen draws, from an idle GPU to the last pixel written. */
-function timeDraws(gl, draws, pixel) {
-  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, pixel);
+function timeDraws(gl, draws, { pixel, type }) {
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, type, pixel);
   const start = performance.now();
   for (let n = 0; n < draws; n++) gl.drawArrays(gl.TRIANGLES, 0, 3);
-  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, pixel);
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, type, pixel);
   const seconds = (performance.now() - start) / 1000;
   if (!Number.isFinite(pixel[0])) throw new Error(`the bench drew a non-finite value (${pixel[0]})`);
   return seconds;
@@ -53,12 +84,11 @@ function timeDraws(gl, draws, pixel) {
  * fill `seconds`; the repeats are interleaved (every program once, then again), starting
  * one program later each round, so drift in the machine's speed lands on all of them.
  * @param {WebGL2RenderingContext} gl
- * @param {{ size: number, repeats: number, seconds: number, log?: (line: string) => void }} options
+ * @param {{ size: number, repeats: number, seconds: number, format?: 'rgba32f' | 'rgba8', log?: (line: string) => void }} options
  */
-export function benchGPU(gl, { size, repeats, seconds, log = () => {} }) {
-  const target = createFloatTarget(gl, size, size);
+export function benchGPU(gl, { size, repeats, seconds, format = 'rgba32f', log = () => {} }) {
+  const target = createTarget(gl, size, format);
   const vertexArray = gl.createVertexArray();
-  const pixel = new Float32Array(4);
   const entries = benchPrograms().map((entry) => ({
     ...entry,
     program: createProgramFromSources(gl, { vertex: vertexSource, fragment: entry.fragment, name: entry.id }),
@@ -67,14 +97,14 @@ export function benchGPU(gl, { size, repeats, seconds, log = () => {} }) {
   try {
     for (const entry of entries) {
       prepare(gl, entry, target, vertexArray);
-      timeDraws(gl, 2, pixel); // compiles and warms up
-      entry.draws = Math.min(2000, Math.max(3, Math.ceil(seconds / timeDraws(gl, 1, pixel))));
+      timeDraws(gl, 2, target); // compiles and warms up
+      entry.draws = Math.min(2000, Math.max(3, Math.ceil(seconds / timeDraws(gl, 1, target))));
     }
     for (let round = 0; round < repeats; round++) {
       for (let n = 0; n < entries.length; n++) {
         const entry = entries[(n + round) % entries.length];
         prepare(gl, entry, target, vertexArray);
-        entry.samples.push((size * size * entry.draws) / timeDraws(gl, entry.draws, pixel) / 1e6);
+        entry.samples.push((size * size * entry.draws) / timeDraws(gl, entry.draws, target) / 1e6);
       }
       log(`GPU round ${round + 1}/${repeats} done`);
     }
@@ -89,6 +119,7 @@ export function benchGPU(gl, { size, repeats, seconds, log = () => {} }) {
   }
   return {
     size,
+    format,
     repeats,
     scale: SCALE,
     renderer: rendererInfo(gl),

@@ -6,6 +6,7 @@
 //   --repeats N       interleaved repeats    --seconds S    GPU seconds per timing
 //   --cpu-seconds S   CPU seconds per timing --machine NAME  names the results file
 //   --note TEXT       a word on the machine  --out DIR      where the results file goes
+//   --target rgba32f|rgba8   the GPU target's format (rgba32f)
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { cpus, hostname } from 'node:os';
@@ -24,6 +25,7 @@ const { values: options } = parseArgs({
   options: {
     only: { type: 'string' },
     size: { type: 'string' },
+    target: { type: 'string', default: 'rgba32f' },
     repeats: { type: 'string', default: '7' },
     seconds: { type: 'string' },
     'cpu-seconds': { type: 'string', default: '0.25' },
@@ -55,7 +57,7 @@ if (options.only !== 'cpu') {
   const size = number('size', options.size ?? (software ? 512 : 4096));
   const seconds = number('seconds', options.seconds ?? (software ? 0.3 : 0.25));
   log(`GPU: ${rendererInfo(gl).renderer}, ${size}×${size}`);
-  results.gpu = benchGPU(gl, { size, repeats, seconds, log });
+  results.gpu = benchGPU(gl, { size, repeats, seconds, format: options.target, log });
   gl.getExtension('STACKGL_destroy_context')?.destroy();
 }
 if (options.only !== 'gpu') {

@@ -37,7 +37,7 @@ export function markdownReport(results) {
   const out = [`**${describeRun(results)}**`, ''];
   if (gpu) {
     out.push(
-      `GPU: ${gpu.size}×${gpu.size} RGBA32F target, cells ${1 / gpu.scale} px wide; median of ${gpu.repeats} interleaved repeats; ` +
+      `GPU: ${gpu.size}×${gpu.size} ${(gpu.format ?? 'rgba32f').toUpperCase()} target, cells ${1 / gpu.scale} px wide; median of ${gpu.repeats} interleaved repeats; ` +
         'spread is the interquartile range over the median; "at the floor": no slower than the constant shader, so bound by the harness, not the noise; × is the ratio to the same function\'s F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).',
       '',
       table(gpu, ['GPU program', 'M samples/s', 'spread', '× plain']),
