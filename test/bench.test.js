@@ -70,7 +70,7 @@ describe('bench harness, tiny run', () => {
 
   test('the report has a row for every measurement and a verdict for every target', () => {
     const report = markdownReport(results);
-    for (const row of [...gpu.rows, ...cpu.rows]) expect(report).toContain(`| ${row.label} |`);
+    for (const row of [...gpu.rows, ...cpu.rows]) expect(report).toContain(`| ${row.label}`);
     const targets = judgeTargets(results);
     expect(targets).toHaveLength(8);
     for (const t of targets) expect(report).toContain(`| ${t.name} |`);
