@@ -7,6 +7,8 @@
 //   --cpu-seconds S   CPU seconds per timing --machine NAME  names the results file
 //   --note TEXT       a word on the machine  --out DIR      where the results file goes
 //   --target rgba32f|rgba8   the GPU target's format (rgba32f)
+// On a headless NVIDIA machine: ANGLE_DEFAULT_PLATFORM=vulkan, with libvulkan.so.1 copied
+// into node_modules/gl/build/Release (headless-gl's ANGLE loads it from there only).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { cpus, hostname } from 'node:os';

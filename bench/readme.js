@@ -36,7 +36,9 @@ export function benchmarkSection() {
       '(the harness floor), the exact brute-force search (`cellular2DBruteForce`, `cellular3DBruteForce`), lygia\'s `worley2` ' +
       '(read from the `lygia` package at bench time; Prosperity or Patron License) and fastnoise-lite. ' +
       'Each run writes `bench/results/<date>-<machine>.json`; these tables are generated from the latest of each machine. ' +
-      'Absolute GPU figures mean something only on a real GPU; on a software renderer, read the ratios.',
+      'Absolute GPU figures mean something only on a real GPU; on a software renderer, read the ratios. ' +
+      'On a headless NVIDIA machine, run it with `ANGLE_DEFAULT_PLATFORM=vulkan` after copying the system\'s ' +
+      '`libvulkan.so.1` into `node_modules/gl/build/Release`: headless-gl\'s ANGLE looks for the Vulkan loader only there.',
     '',
     ...runs.flatMap((run) => [run, '']),
     END,
