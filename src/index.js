@@ -4,6 +4,7 @@ export { cellular2D, cellular2x2, cellular3D, cellular2x2x2 } from './generated/
 export { cellular2DCell, cellular3DCell, cellular2DEdge, cellular3DEdge, cellular2DGrad, cellular3DGrad } from './generated/glsl.js';
 export { cellular2x2Exact, cellular2x2x2Exact } from './generated/glsl.js';
 export { cellular2DInt, cellular2x2Int, cellular3DInt, cellular2x2x2Int, cellular2x2ExactInt, cellular2x2x2ExactInt } from './generated/glsl.js';
+export { cellular2DBruteForce, cellular3DBruteForce } from './generated/glsl.js';
 export { cellularPeriodic2D, cellularPeriodic3D, cellularSlice2D, cellularFbm, cellularRidged } from './generated/glsl.js';
 export { variants, outputs, outputsOf, results, metrics, fractals } from './variants.js';
 export { CellularError } from './checks.js';

@@ -311,3 +311,5 @@ export const cellular3DGrad = (x, y, z, jitter = 1) => cellularGrad([x, y, z], j
 
 // The integer-hash family: cellular2DInt, cellular2DIntCell, exactCellular2DInt and kin.
 export * from './integer-hash.js';
+
+export { fastCellular2D, fastCellular2x2, fastCellular3D, fastCellular2x2x2, FAST_AGREEMENT } from './fast.js';

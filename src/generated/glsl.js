@@ -107,6 +107,73 @@ vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
 #endif
 `;
 
+/** GLSL source of `cellular2DBruteForce`, self-contained (helpers included, include-guarded). */
+export const cellular2DBruteForce = /* glsl */ `// webgl-cellular: cellular2DBruteForce, the true F1 and F2 of cellular2D's feature points.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
+// search is ours. Written anew here.
+//
+//   vec2 cellular2DBruteForce(vec2 P)                 jitter 1.0
+//   vec2 cellular2DBruteForce(vec2 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the same feature points as cellular2D, searching the 5x5
+// cells around P: a reference for cellular2D's rare F2 misses, and the cost of exactness.
+// Why 5x5 is enough: F2 is at most about 1.71 (P's own point and one neighbour's), and
+// every point three cells away is more than 2.07 away. The search is plain on purpose.
+// Cost: 25 feature points, unvectorised; several times slower than cellular2D.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+#ifndef CELLULAR_2D_BRUTE_FORCE_GLSL
+#define CELLULAR_2D_BRUTE_FORCE_GLSL
+
+vec2 cellular2DBruteForce(vec2 P, float jitter) {
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
+  float f1 = 1e9;
+  float f2 = 1e9;
+  for (int i = -2; i <= 2; i++) {
+    float x = float(i);
+    float hx = cellularPermute(Pi.x + x);
+    for (int j = -2; j <= 2; j++) {
+      float y = float(j);
+      float h = cellularPermute(hx + Pi.y + y);
+      float ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+      float oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+      float dx = Pf.x - (x + 0.5) + jitter * ox;
+      float dy = Pf.y - (y + 0.5) + jitter * oy;
+      float d = dx * dx + dy * dy;
+      f2 = min(f2, max(f1, d));
+      f1 = min(f1, d);
+    }
+  }
+  return sqrt(vec2(f1, f2));
+}
+
+vec2 cellular2DBruteForce(vec2 P) { return cellular2DBruteForce(P, 1.0); }
+
+#endif
+`;
+
 /** GLSL source of `cellular2DCell`, self-contained (helpers included, include-guarded). */
 export const cellular2DCell = /* glsl */ `// webgl-cellular: cellular2DCell, cellular2D that also says which cells are nearest.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
@@ -1935,6 +2002,79 @@ vec2 cellular3D(vec3 P, float jitter) {
 }
 
 vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
+
+#endif
+`;
+
+/** GLSL source of `cellular3DBruteForce`, self-contained (helpers included, include-guarded). */
+export const cellular3DBruteForce = /* glsl */ `// webgl-cellular: cellular3DBruteForce, the true F1 and F2 of cellular3D's feature points.
+// Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
+// search is ours. Written anew here.
+//
+//   vec2 cellular3DBruteForce(vec3 P)                 jitter 1.0
+//   vec2 cellular3DBruteForce(vec3 P, float jitter)   jitter in [0, 1]
+//
+// Returns vec2(F1, F2) over the same feature points as cellular3D, searching the 5x5x5
+// cubes around P: a reference for cellular3D's rare F2 misses, and the cost of exactness.
+// Why 5x5x5 is enough: F2 is at most about 1.93 (P's own point and one neighbour's), and
+// every point three cubes away is more than 2.07 away. The search is plain on purpose.
+// Cost: 125 feature points, unvectorised; several times slower than cellular3D.
+// webgl-cellular: permutation-polynomial hash shared by the cellular functions.
+// Algorithm: Ian McEwan and Stefan Gustavson (webgl-noise, MIT). Written anew here.
+//
+// The hash is the polynomial (34x + 10)x taken mod 289. Every value stays an integer
+// below 2^24, so float32 evaluates it exactly on every GPU and on the CPU alike.
+// Divisions are multiplications by the constant reciprocal, exactly as the reference.
+#ifndef CELLULAR_HASH_GLSL
+#define CELLULAR_HASH_GLSL
+
+float cellularMod289(float x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec2 cellularMod289(vec2 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec3 cellularMod289(vec3 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+vec4 cellularMod289(vec4 x) { return x - floor(x * (1.0 / 289.0)) * 289.0; }
+
+float cellularMod7(float x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec3 cellularMod7(vec3 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+vec4 cellularMod7(vec4 x) { return x - floor(x * (1.0 / 7.0)) * 7.0; }
+
+float cellularPermute(float x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec3 cellularPermute(vec3 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+vec4 cellularPermute(vec4 x) { return cellularMod289((34.0 * x + 10.0) * x); }
+
+#endif
+#ifndef CELLULAR_3D_BRUTE_FORCE_GLSL
+#define CELLULAR_3D_BRUTE_FORCE_GLSL
+
+vec2 cellular3DBruteForce(vec3 P, float jitter) {
+  vec3 Pi = cellularMod289(floor(P));
+  vec3 Pc = fract(P) - 0.5;
+  float f1 = 1e9;
+  float f2 = 1e9;
+  for (int i = -2; i <= 2; i++) {
+    float x = float(i);
+    float hx = cellularPermute(Pi.x + x);
+    for (int j = -2; j <= 2; j++) {
+      float y = float(j);
+      float hxy = cellularPermute(hx + Pi.y + y);
+      for (int k = -2; k <= 2; k++) {
+        float z = float(k);
+        float h = cellularPermute(hxy + Pi.z + z);
+        float ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
+        float oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
+        float oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+        float dx = Pc.x - x + jitter * ox;
+        float dy = Pc.y - y + jitter * oy;
+        float dz = Pc.z - z + jitter * oz;
+        float d = dx * dx + dy * dy + dz * dz;
+        f2 = min(f2, max(f1, d));
+        f1 = min(f1, d);
+      }
+    }
+  }
+  return sqrt(vec2(f1, f2));
+}
+
+vec2 cellular3DBruteForce(vec3 P) { return cellular3DBruteForce(P, 1.0); }
 
 #endif
 `;
