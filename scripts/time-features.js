@@ -1,8 +1,9 @@
 #!/usr/bin/env node
-// A simple timing of the new functions against the plain ones, through headless-gl, until
-// the bench harness covers them: full-screen draws into a float target, the median of
-// interleaved rounds, reported as ratios to cellular2D (absolute figures from a software
-// renderer say nothing about a GPU).
+// A simple timing of the configurable functions, the 2D slice and a fractal sum against
+// cellular2D and cellular3D, through headless-gl (the bench does not draw the configurable
+// and fractal programs): full-screen draws into a float target, the median of interleaved
+// rounds, reported as ratios to cellular2D (a software renderer's absolute figures say
+// nothing about a GPU).
 // Usage: node scripts/with-display.js node scripts/time-features.js [rounds]
 import createGL from 'gl';
 import { createCellularRenderer, createFloatTarget } from '../src/index.js';
