@@ -50,10 +50,10 @@ export function generatedModule() {
   const { snippets, program } = collectSources();
   const lines = ['// Generated from glsl/ by `npm run build:glsl`. Do not edit: edit glsl/ and rebuild.', ''];
   for (const [name, source] of Object.entries(snippets)) {
-    lines.push(`/** GLSL source of \`${name}\`, self-contained (helpers included, include-guarded). */`);
+    lines.push(`/** @type {string} GLSL source of \`${name}\`, self-contained (helpers included, include-guarded). */`);
     lines.push(`export const ${name} = ${literal(source)};`, '');
   }
-  lines.push('/** Program templates used by the WebGL2 helpers (internal). */');
+  lines.push('/** @type {Record<string, string>} Program templates used by the WebGL2 helpers (internal). */');
   lines.push('export const programTemplates = {');
   for (const [name, source] of Object.entries(program)) lines.push(`  ${JSON.stringify(name)}: ${literal(source)},`);
   lines.push('};', '');

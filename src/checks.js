@@ -1,7 +1,9 @@
 // Argument checks that run before any GL call, each with a message that says what was
 // wrong and what is allowed.
 
+/** The error every check and helper throws; its message starts with "webgl-cellular: ". */
 export class CellularError extends Error {
+  /** @param {string} message what was wrong and what is allowed */
   constructor(message) {
     super(`webgl-cellular: ${message}`);
     this.name = 'CellularError';
@@ -11,7 +13,12 @@ export class CellularError extends Error {
 const describe = (value) =>
   typeof value === 'string' ? JSON.stringify(value) : Array.isArray(value) ? `[${value}]` : String(value);
 
-/** Throws unless every key of `options` is one of `allowed`. */
+/**
+ * Throws unless every key of `options` is one of `allowed`.
+ * @param {unknown} options
+ * @param {readonly string[]} allowed
+ * @param {string} what the function or method the options are for
+ */
 export function checkKeys(options, allowed, what) {
   if (options === null || typeof options !== 'object') throw new CellularError(`${what} must be an object, got ${describe(options)}`);
   for (const key of Object.keys(options)) {
@@ -19,14 +26,25 @@ export function checkKeys(options, allowed, what) {
   }
 }
 
-/** Throws unless `value` is one of the keys of `table`. */
+/**
+ * Throws unless `value` is one of the keys of `table`.
+ * @param {unknown} value
+ * @param {object} table
+ * @param {string} what
+ */
 export function checkChoice(value, table, what) {
   if (typeof value !== 'string' || !Object.hasOwn(table, value)) {
     throw new CellularError(`unknown ${what} ${describe(value)}; use one of ${Object.keys(table).join(', ')}`);
   }
 }
 
-/** Throws unless `value` is a finite number in [min, max]. */
+/**
+ * Throws unless `value` is a finite number in [min, max].
+ * @param {unknown} value
+ * @param {string} what
+ * @param {number} [min]
+ * @param {number} [max]
+ */
 export function checkNumber(value, what, min = -Infinity, max = Infinity) {
   if (typeof value !== 'number' || !Number.isFinite(value)) throw new CellularError(`${what} must be a finite number, got ${describe(value)}`);
   if (value < min || value > max) {
@@ -35,12 +53,20 @@ export function checkNumber(value, what, min = -Infinity, max = Infinity) {
   }
 }
 
-/** Throws unless `value` is a positive integer no larger than `max`. */
+/**
+ * Throws unless `value` is a positive integer no larger than `max`.
+ * @param {unknown} value
+ * @param {string} what
+ * @param {number} max
+ */
 export function checkSize(value, what, max) {
   if (!Number.isInteger(value) || value < 1 || value > max) throw new CellularError(`${what} must be an integer in [1, ${max}], got ${describe(value)}`);
 }
 
-/** Throws unless `gl` is a live WebGL2 context. Makes no GL call but isContextLost(). */
+/**
+ * Throws unless `gl` is a live WebGL2 context. Makes no GL call but isContextLost().
+ * @param {unknown} gl
+ */
 export function checkWebGL2(gl) {
   if (gl === null || typeof gl !== 'object' || typeof gl.getParameter !== 'function') {
     throw new CellularError(`expected a WebGL2RenderingContext, got ${describe(gl)}`);

@@ -8,3 +8,10 @@ export { renderProgramSources, sampleProgramSources } from './webgl/sources.js';
 export { createFloatTarget } from './webgl/float-target.js';
 export { createCellularRenderer } from './webgl/renderer.js';
 export { createCellularSampler } from './webgl/sampler.js';
+
+/** @typedef {import('./variants.js').CellularVariant} CellularVariant */
+/** @typedef {import('./variants.js').CellularOutput} CellularOutput */
+/** @typedef {import('./webgl/renderer.js').CellularRenderer} CellularRenderer */
+/** @typedef {import('./webgl/renderer.js').RenderParams} RenderParams */
+/** @typedef {import('./webgl/sampler.js').CellularSampler} CellularSampler */
+/** @typedef {import('./webgl/float-target.js').FloatTarget} FloatTarget */

@@ -5,7 +5,17 @@ import * as glsl from './generated/glsl.js';
 /** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2'} CellularVariant */
 /** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2'} CellularOutput */
 
-/** Every cellular function: its GLSL source, whether it takes a vec3, its default jitter. */
+/**
+ * @typedef {object} CellularVariantInfo
+ * @property {string} source the self-contained GLSL snippet
+ * @property {boolean} is3D whether the function takes a vec3
+ * @property {number} defaultJitter the jitter of the one-argument overload
+ */
+
+/**
+ * Every cellular function: its GLSL source, whether it takes a vec3, its default jitter.
+ * @type {Readonly<Record<CellularVariant, Readonly<CellularVariantInfo>>>}
+ */
 export const variants = Object.freeze({
   cellular2D: Object.freeze({ source: glsl.cellular2D, is3D: false, defaultJitter: 1 }),
   cellular2x2: Object.freeze({ source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8 }),
@@ -13,7 +23,10 @@ export const variants = Object.freeze({
   cellular2x2x2: Object.freeze({ source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8 }),
 });
 
-/** Output mappings, each the name of its GLSL function in glsl/program/outputs.glsl. */
+/**
+ * Output mappings, each the name of its GLSL function in glsl/program/outputs.glsl.
+ * @type {Readonly<Record<CellularOutput, string>>}
+ */
 export const outputs = Object.freeze({
   F1: 'cellularOutputF1',
   F2: 'cellularOutputF2',

@@ -1,6 +1,6 @@
 // Generated from glsl/ by `npm run build:glsl`. Do not edit: edit glsl/ and rebuild.
 
-/** GLSL source of `cellular2D`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2D`, self-contained (helpers included, include-guarded). */
 export const cellular2D = /* glsl */ `// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -104,7 +104,7 @@ vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2`, self-contained (helpers included, include-guarded). */
 export const cellular2x2 = /* glsl */ `// webgl-cellular: cellular2x2, fast 2D cellular (Worley) noise over a 2x2 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -198,7 +198,7 @@ vec2 cellular2x2(vec2 P) { return cellular2x2(P, 0.8); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2x2`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2x2`, self-contained (helpers included, include-guarded). */
 export const cellular2x2x2 = /* glsl */ `// webgl-cellular: cellular2x2x2, fast 3D cellular (Worley) noise over a 2x2x2 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -301,7 +301,7 @@ vec2 cellular2x2x2(vec3 P) { return cellular2x2x2(P, 0.8); }
 #endif
 `;
 
-/** GLSL source of `cellular3D`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular3D`, self-contained (helpers included, include-guarded). */
 export const cellular3D = /* glsl */ `// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -415,7 +415,7 @@ vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
 #endif
 `;
 
-/** Program templates used by the WebGL2 helpers (internal). */
+/** @type {Record<string, string>} Program templates used by the WebGL2 helpers (internal). */
 export const programTemplates = {
   "fullscreen.vert": /* glsl */ `// One triangle that covers the viewport, made from gl_VertexID alone: no buffers.
 void main() {

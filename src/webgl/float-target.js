@@ -3,7 +3,11 @@ import { CellularError, checkSize, checkWebGL2 } from '../checks.js';
 
 const live = new WeakSet();
 
-/** Throws unless `target` is a live float target made on `gl`. */
+/**
+ * Throws unless `target` is a live float target made on `gl`.
+ * @param {unknown} target
+ * @param {WebGL2RenderingContext} gl
+ */
 export function checkFloatTarget(target, gl) {
   if (!live.has(target) || target.gl !== gl) {
     throw new CellularError('target must be a float target made by createFloatTarget on the same context, and not disposed');

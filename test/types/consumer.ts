@@ -1,0 +1,47 @@
+// A TypeScript user's file. It compiles only when the package's declarations are right:
+// each @ts-expect-error line must be an error, so types that decay to `any` fail here.
+import {
+  cellular2D,
+  createCellularRenderer,
+  createFloatTarget,
+  CellularError,
+  outputs,
+  variants,
+  type CellularOutput,
+  type CellularRenderer,
+  type CellularVariant,
+  type FloatTarget,
+} from 'webgl-cellular';
+import { cellular3D as cellular3DOnCpu, exactCellular2D } from 'webgl-cellular/cpu';
+
+const snippet: string = cellular2D;
+const fragment = `#version 300 es\nprecision highp float;\n${snippet}\nout vec4 color;\nvoid main() { color = vec4(cellular2D(gl_FragCoord.xy / 64.0).x); }`;
+
+const names: CellularVariant[] = Object.keys(variants) as CellularVariant[];
+const defaultJitter: number = variants.cellular2x2.defaultJitter;
+const mapping: CellularOutput = 'F2-F1';
+const glslName: string = outputs[mapping];
+
+function draw(gl: WebGL2RenderingContext): Float32Array {
+  const renderer: CellularRenderer = createCellularRenderer(gl, { variant: 'cellular3D', output: 'F1' });
+  const target: FloatTarget = createFloatTarget(gl, 16, 16);
+  renderer.render({ scale: 1 / 32, offset: [0, 0], jitter: 0.9, z: 1.5, target });
+  const pixels: Float32Array = target.read();
+  target.dispose();
+  renderer.dispose();
+  return pixels;
+}
+
+function misuse(gl: WebGL2RenderingContext) {
+  // @ts-expect-error: not a variant
+  createCellularRenderer(gl, { variant: 'cellular4D' });
+  // @ts-expect-error: offset is a pair
+  createCellularRenderer(gl).render({ offset: 3 });
+  // @ts-expect-error: the CPU 3D function needs z
+  cellular3DOnCpu(1, 2);
+}
+
+const [f1, f2]: [number, number] = exactCellular2D(0.5, 0.5, 1, 'cellular2x2');
+const error: Error = new CellularError('message');
+
+export { fragment, names, defaultJitter, glslName, draw, misuse, f1, f2, error };
