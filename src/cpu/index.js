@@ -84,3 +84,5 @@ export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
   if (!Object.hasOwn(ANCHORS_3D, layout)) throw unknownLayout(layout, ANCHORS_3D);
   return search3D(x, y, z, jitter, ANCHORS_3D[layout], -2, 2);
 }
+
+export { outputs } from './outputs.js';

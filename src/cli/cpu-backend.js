@@ -1,0 +1,32 @@
+// The bake command's CPU path: the float32 reference, at the same points as the GPU.
+import * as cpu from '../cpu/index.js';
+import { variants } from '../variants.js';
+
+const f32 = Math.fround;
+
+/**
+ * @param {{ variant: string, output: string, width: number, scale: number, jitter: number, z: number }} options
+ */
+export function createCpuBackend({ variant, output, width, scale, jitter, z }) {
+  const cellular = cpu[variant];
+  const map = cpu.outputs[output];
+  if (typeof cellular !== 'function' || !map) throw new Error(`the CPU reference has no ${variant} ${output} yet; run with headless-gl`);
+  const is3D = variants[variant].is3D;
+  const step = f32(scale);
+  return {
+    name: 'the CPU reference',
+    renderStrip({ rows, offset }) {
+      const [ox, oy] = [f32(offset[0]), f32(offset[1])];
+      const values = new Float32Array(width * rows);
+      for (let j = 0; j < rows; j++) {
+        const y = f32(f32((j + 0.5) * step) + oy);
+        for (let i = 0; i < width; i++) {
+          const x = f32(f32((i + 0.5) * step) + ox);
+          values[j * width + i] = map(is3D ? cellular(x, y, z, jitter) : cellular(x, y, jitter));
+        }
+      }
+      return values;
+    },
+    dispose() {},
+  };
+}

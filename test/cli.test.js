@@ -1,0 +1,157 @@
+// The bake command, run as a user runs it: both render paths against the CPU reference,
+// progress, and the mistakes that must end in exit code 2 with no file written.
+import { spawn, spawnSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { afterAll, describe, expect, test } from 'vitest';
+import pngjs from 'pngjs';
+import * as cpu from '../src/cpu/index.js';
+import { variants, outputs } from '../src/index.js';
+
+const COMMAND = fileURLToPath(new URL('../src/cli/main.js', import.meta.url));
+const folder = mkdtempSync(join(tmpdir(), 'webgl-cellular-cli-'));
+afterAll(() => rmSync(folder, { recursive: true, force: true }));
+
+let fileCount = 0;
+const freshFolder = () => {
+  const path = join(folder, String(fileCount++));
+  mkdirSync(path);
+  return path;
+};
+const run = (args, env = process.env) => spawnSync(process.execPath, [COMMAND, ...args], { encoding: 'utf8', env });
+const withoutDisplay = () => Object.fromEntries(Object.entries(process.env).filter(([key]) => key !== 'DISPLAY'));
+
+/** The PNG's samples, top row first, and its bit depth. */
+function readPng(file) {
+  const png = pngjs.PNG.sync.read(readFileSync(file), { skipRescale: true });
+  const samples = Array.from({ length: png.width * png.height }, (_, n) => png.data[4 * n]);
+  return { width: png.width, height: png.height, depth: png.depth, samples };
+}
+
+/** What the command should write: the CPU reference at each pixel centre, quantised. */
+function expectedSamples({ variant, output, width, height, scale, offset, z, jitter, depth }) {
+  const f32 = Math.fround;
+  const max = 2 ** depth - 1;
+  const samples = [];
+  for (let row = 0; row < height; row++) {
+    const y = f32(f32((height - 1 - row + 0.5) * f32(scale)) + f32(offset[1]));
+    for (let i = 0; i < width; i++) {
+      const x = f32(f32((i + 0.5) * f32(scale)) + f32(offset[0]));
+      const F = variants[variant].is3D ? cpu[variant](x, y, z, jitter) : cpu[variant](x, y, jitter);
+      samples.push(Math.round(Math.min(1, Math.max(0, cpu.outputs[output](F))) * max));
+    }
+  }
+  return samples;
+}
+
+const maxDifference = (a, b) => a.reduce((worst, value, n) => Math.max(worst, Math.abs(value - b[n])), 0);
+
+test('--help lists every function and output mapping, and exits 0', () => {
+  const { status, stdout } = run(['--help']);
+  expect(status).toBe(0);
+  for (const name of [...Object.keys(variants), ...Object.keys(outputs)]) expect(stdout).toContain(name);
+});
+
+describe.each([
+  ['cellular3D', 'F2-F1', 16, [3.25, -2.5]],
+  ['cellular2x2', 'F1', 8, [-289.5, 17]],
+])('%s %s, %d-bit', (variant, output, depth, offset) => {
+  const bake = { variant, output, width: 61, height: 37, scale: 1 / 16, offset, z: 0.7, jitter: 0.9, depth };
+  const args = ['-f', variant, '--output', output, '--size', '61x37', '--scale', '1/16', '--offset', offset.join(','), '-z', '0.7', '--jitter', '0.9', '--depth', String(depth)];
+  const expected = expectedSamples(bake);
+
+  test('through headless-gl matches the CPU reference within one step', () => {
+    const file = join(freshFolder(), 'gl.png');
+    const { status, stderr } = run([...args, file]);
+    expect(status, stderr).toBe(0);
+    expect(stderr).toContain('with headless-gl');
+    const png = readPng(file);
+    expect([png.width, png.height, png.depth]).toEqual([61, 37, depth]);
+    const difference = maxDifference(png.samples, expected);
+    console.log(`bake ${variant} ${output} on headless-gl: ${expected.length} pixels, max difference ${difference} of ${2 ** depth - 1}`);
+    expect(difference).toBeLessThanOrEqual(1);
+    expect(new Set(png.samples).size).toBeGreaterThan(20);
+  });
+
+  test('with --cpu equals the CPU reference exactly', () => {
+    const file = join(freshFolder(), 'cpu.png');
+    const { status, stderr } = run(['--cpu', ...args, file]);
+    expect(status, stderr).toBe(0);
+    expect(stderr).toContain('with the CPU reference');
+    expect(readPng(file).samples).toEqual(expected);
+  });
+});
+
+test('without a display it says why and falls back to the CPU reference', () => {
+  const file = join(freshFolder(), 'fallback.png');
+  const { status, stderr } = run(['--size', '8', file], withoutDisplay());
+  expect(status, stderr).toBe(0);
+  expect(stderr).toMatch(/no X display.*using the CPU reference/);
+  expect(readPng(file).samples).toEqual(expectedSamples({ variant: 'cellular2D', output: 'F1', width: 8, height: 8, scale: 1 / 64, offset: [0, 0], z: 0, jitter: 1, depth: 8 }));
+});
+
+test('a large image reports progress on stderr, and --quiet silences it', () => {
+  const loud = run(['-f', 'cellular2x2', '--size', '1100x1000', join(freshFolder(), 'large.png')]);
+  expect(loud.status, loud.stderr).toBe(0);
+  expect(loud.stderr.match(/\d+% \(\d+ of 1000 rows\)/g).length).toBeGreaterThanOrEqual(3);
+  const quiet = run(['-q', '-f', 'cellular2x2', '--size', '1100x1000', join(freshFolder(), 'large.png')]);
+  expect(quiet.status).toBe(0);
+  expect(quiet.stderr).not.toMatch(/%/);
+});
+
+describe('bad arguments exit with code 2, a clear message, and no file', () => {
+  test.each([
+    [['--size', '0'], /--size must be an integer in \[1, 16384\], got "0"/],
+    [['--size', '12x'], /--size must be a number/],
+    [['--function', 'cellular4D'], /unknown --function "cellular4D"; use one of cellular2D, /],
+    [['--output', 'F3'], /unknown --output "F3"; use one of F1, /],
+    [['--jitter', '1.5'], /--jitter must be in \[0, 1\], got "1.5"/],
+    [['--scale', '-1'], /--scale must be positive/],
+    [['--scale', '1/0'], /--scale must be a number, got "1\/0"/],
+    [['--offset', '1'], /--offset takes 2 comma-separated numbers, got "1"/],
+    [['--range', '1,0'], /--range needs MIN < MAX/],
+    [['--depth', '12'], /--depth must be 8 or 16, got "12"/],
+    [['--seed', '7'], /cellular2D takes no --seed/],
+    [['--period', '0'], /--period must be an integer in \[1, 289\]/],
+    [['--frobnicate'], /Unknown option '--frobnicate'/],
+  ])('%j', (args, message) => {
+    const here = freshFolder();
+    const { status, stderr } = run([...args, join(here, 'out.png')]);
+    expect(stderr).toMatch(message);
+    expect(stderr).toContain('webgl-cellular --help');
+    expect(status).toBe(2);
+    expect(readdirSync(here)).toEqual([]);
+  });
+
+  test.each([
+    [[], /no output file/],
+    [['a.png', 'b.png'], /one output file, got 2/],
+    [['picture.jpg'], /must end in \.png/],
+    [[join(folder, 'missing', 'out.png')], /the folder .*missing does not exist/],
+  ])('output %j', (args, message) => {
+    const { status, stderr } = run(args);
+    expect(stderr).toMatch(message);
+    expect(status).toBe(2);
+  });
+});
+
+test('a failed write leaves nothing behind and exits 1', () => {
+  const here = freshFolder();
+  mkdirSync(join(here, 'taken.png'));
+  const { status, stderr } = run(['--cpu', '--size', '4', join(here, 'taken.png')]);
+  expect(status).toBe(1);
+  expect(stderr).toMatch(/taken\.png/);
+  expect(readdirSync(here)).toEqual(['taken.png']);
+});
+
+test('a bake stopped by a signal leaves no file', async () => {
+  const here = freshFolder();
+  const child = spawn(process.execPath, [COMMAND, '--cpu', '-f', 'cellular2x2', '--size', '3000', join(here, 'big.png')]);
+  await new Promise((resolve) => child.stderr.on('data', (text) => /%/.test(text) && resolve()));
+  child.kill('SIGTERM');
+  const code = await new Promise((resolve) => child.on('exit', (status, signal) => resolve(status ?? signal)));
+  expect(code).toBe(143);
+  expect(readdirSync(here)).toEqual([]);
+});
