@@ -3,7 +3,7 @@
 // self-contained .glsl files in dist/glsl/ for the package's "./glsl/*" export).
 // A file whose name is a GLSL identifier (cellular2D.glsl) is a public snippet; the
 // others (cellular-hash.glsl) are helpers pulled in by `#include "name"` lines.
-import { readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -62,7 +62,9 @@ export function generatedModule() {
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   mkdirSync(dirname(generatedPath), { recursive: true });
-  writeFileSync(generatedPath, generatedModule());
+  // Rewrite only on change: `npm pack` runs this while other tests may be importing the module.
+  const text = generatedModule();
+  if (!existsSync(generatedPath) || readFileSync(generatedPath, 'utf8') !== text) writeFileSync(generatedPath, text);
   if (process.argv.includes('--files')) {
     const out = join(root, 'dist', 'glsl');
     mkdirSync(out, { recursive: true });

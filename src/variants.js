@@ -14,20 +14,22 @@ import * as glsl from './generated/glsl.js';
 
 /**
  * Every cellular function: its GLSL source, whether it takes a vec3, its default jitter.
+ * The calls are marked pure so that a bundle which never reads the table drops it, and
+ * with it the snippets it names.
  * @type {Readonly<Record<CellularVariant, Readonly<CellularVariantInfo>>>}
  */
-export const variants = Object.freeze({
-  cellular2D: Object.freeze({ source: glsl.cellular2D, is3D: false, defaultJitter: 1 }),
-  cellular2x2: Object.freeze({ source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8 }),
-  cellular3D: Object.freeze({ source: glsl.cellular3D, is3D: true, defaultJitter: 1 }),
-  cellular2x2x2: Object.freeze({ source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8 }),
+export const variants = /* @__PURE__ */ Object.freeze({
+  cellular2D: /* @__PURE__ */ Object.freeze({ source: glsl.cellular2D, is3D: false, defaultJitter: 1 }),
+  cellular2x2: /* @__PURE__ */ Object.freeze({ source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8 }),
+  cellular3D: /* @__PURE__ */ Object.freeze({ source: glsl.cellular3D, is3D: true, defaultJitter: 1 }),
+  cellular2x2x2: /* @__PURE__ */ Object.freeze({ source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8 }),
 });
 
 /**
  * Output mappings, each the name of its GLSL function in glsl/program/outputs.glsl.
  * @type {Readonly<Record<CellularOutput, string>>}
  */
-export const outputs = Object.freeze({
+export const outputs = /* @__PURE__ */ Object.freeze({
   F1: 'cellularOutputF1',
   F2: 'cellularOutputF2',
   'F2-F1': 'cellularOutputF2MinusF1',

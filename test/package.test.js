@@ -1,0 +1,108 @@
+// Tests what ships: `npm pack`, the tarball installed into a new project, and there used
+// as a user would: plain Node ESM, the bake command, a Vite build, and TypeScript.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { afterAll, beforeAll, expect, test } from 'vitest';
+import pngjs from 'pngjs';
+import * as cpu from '../src/cpu/index.js';
+import { variants } from '../src/index.js';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
+const tool = (name, bin) => join(root, 'node_modules', name, 'bin', bin);
+const project = mkdtempSync(join(tmpdir(), 'webgl-cellular-consumer-'));
+const installed = join(project, 'node_modules', 'webgl-cellular');
+let packed;
+
+const inProject = (command, args) => spawnSync(command, args, { cwd: project, encoding: 'utf8' });
+
+beforeAll(() => {
+  const [report] = JSON.parse(execFileSync('npm', ['pack', '--json', '--pack-destination', project], { cwd: root, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] }));
+  packed = report;
+  console.log(`npm pack: ${packed.filename}, ${packed.files.length} files, ${packed.size} bytes packed, ${packed.unpackedSize} unpacked`);
+  writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
+  // The runtime dependency (pngjs) comes from npm's cache when it has it; devDependencies never install.
+  execFileSync('npm', ['install', join(project, packed.filename), '--prefer-offline', '--no-audit', '--no-fund', '--ignore-scripts'], { cwd: project, stdio: 'ignore' });
+}, 120_000);
+
+afterAll(() => rmSync(project, { recursive: true, force: true }));
+
+test('the package holds the sources, the built GLSL and types, and nothing else', () => {
+  const files = packed.files.map((file) => file.path).sort();
+  const tracked = execFileSync('git', ['ls-files', '--cached', '--others', '--exclude-standard', 'src'], { cwd: root, encoding: 'utf8' }).split('\n').filter(Boolean);
+  const allowed = new Set(['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', ...tracked]);
+  const unexpected = files.filter((file) => !allowed.has(file) && !/^dist\/glsl\/\w+\.glsl$/.test(file) && !/^dist\/types\/[\w/-]+\.d\.ts$/.test(file));
+  expect(unexpected).toEqual([]);
+  for (const file of [...allowed, ...Object.keys(variants).map((name) => `dist/glsl/${name}.glsl`)]) expect(files).toContain(file);
+  for (const target of [pkg.types, pkg.bin['webgl-cellular'], ...Object.values(pkg.exports).flatMap((entry) => (typeof entry === 'string' ? [entry] : Object.values(entry)))]) {
+    if (!target.includes('*')) expect(files).toContain(target.replace(/^\.\//, ''));
+  }
+});
+
+test('plain Node ESM imports the root module and the CPU reference', () => {
+  const script = `
+    import * as root from 'webgl-cellular';
+    import { cellular2D, cellular3D } from 'webgl-cellular/cpu';
+    console.log(JSON.stringify({ snippet: root.cellular2D, variants: Object.keys(root.variants), f2: cellular2D(0.3, 7.9), f3: cellular3D(-1.5, 2.25, 300.5, 0.5) }));`;
+  const { status, stdout, stderr } = inProject(process.execPath, ['--input-type=module', '-e', script]);
+  expect(status, stderr).toBe(0);
+  const result = JSON.parse(stdout);
+  expect(result.snippet).toContain('vec2 cellular2D(vec2 P, float jitter)');
+  expect(result.variants).toEqual(Object.keys(variants));
+  expect(result.f2).toEqual(cpu.cellular2D(0.3, 7.9));
+  expect(result.f3).toEqual(cpu.cellular3D(-1.5, 2.25, 300.5, 0.5));
+});
+
+test('npx webgl-cellular works from the tarball, on the CPU reference when gl is absent', () => {
+  const help = inProject('npx', ['--no', '--', 'webgl-cellular', '--help']);
+  expect(help.status, help.stderr).toBe(0);
+  expect(help.stdout).toMatch(/^Usage: webgl-cellular/);
+  const bake = inProject('npx', ['--no', '--', 'webgl-cellular', '--size', '32x16', '-f', 'cellular2x2x2', 'baked.png']);
+  expect(bake.status, bake.stderr).toBe(0);
+  expect(bake.stderr).toContain('headless-gl (the npm package "gl") is not installed; using the CPU reference');
+  const png = pngjs.PNG.sync.read(readFileSync(join(project, 'baked.png')));
+  expect([png.width, png.height]).toEqual([32, 16]);
+});
+
+test('a Vite app bundles the root module and a ?raw .glsl file, and drops what it does not use', () => {
+  const app = join(project, 'app');
+  cpSync(join(root, 'test', 'package'), app, { recursive: true });
+  const build = spawnSync(process.execPath, [tool('vite', 'vite.js'), 'build'], { cwd: app, encoding: 'utf8' });
+  expect(build.status, build.stderr).toBe(0);
+  const assets = join(app, 'dist', 'assets');
+  const [bundle] = readdirSync(assets).filter((file) => file.endsWith('.js'));
+  const code = readFileSync(join(assets, bundle), 'utf8');
+  expect(code).not.toContain('vec2 cellular3D(vec3 P, float jitter)');
+  return import(pathToFileURL(join(assets, bundle)).href).then(() => {
+    const { sameSnippet, snippetLength, outputs } = globalThis.webglCellularApp;
+    expect(sameSnippet).toBe(true);
+    expect(snippetLength).toBeGreaterThan(1000);
+    expect(outputs).toContain('F1');
+  });
+}, 60_000);
+
+test('TypeScript checks a consumer file against the shipped declarations', () => {
+  const types = join(project, 'types');
+  cpSync(join(root, 'test', 'types'), types, { recursive: true });
+  const check = spawnSync(process.execPath, [tool('typescript', 'tsc'), '-p', join(types, 'tsconfig.json')], { cwd: types, encoding: 'utf8' });
+  expect(check.stdout + check.stderr).toBe('');
+  expect(check.status).toBe(0);
+}, 60_000);
+
+test('the declarations of the public modules name no `any`', () => {
+  const seen = new Map();
+  const visit = (file) => {
+    if (seen.has(file)) return;
+    const text = readFileSync(file, 'utf8');
+    seen.set(file, text);
+    for (const [, from] of text.matchAll(/^export .* from "(\.[^"]+)\.js";$/gm)) visit(join(dirname(file), `${from}.d.ts`));
+  };
+  visit(join(installed, pkg.exports['.'].types));
+  visit(join(installed, pkg.exports['./cpu'].types));
+  const loose = [...seen].flatMap(([file, text]) => text.split('\n').filter((line) => /\bany\b/.test(line)).map((line) => `${file.slice(installed.length + 1)}: ${line.trim()}`));
+  expect(seen.size).toBeGreaterThan(5);
+  expect(loose).toEqual([]);
+});
