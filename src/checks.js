@@ -54,6 +54,16 @@ export function checkNumber(value, what, min = -Infinity, max = Infinity) {
 }
 
 /**
+ * Throws unless `value` is a finite number above zero.
+ * @param {unknown} value
+ * @param {string} what
+ */
+export function checkPositive(value, what) {
+  checkNumber(value, what);
+  if (value <= 0) throw new CellularError(`${what} must be greater than 0, got ${value}`);
+}
+
+/**
  * Throws unless `value` is a positive integer no larger than `max`.
  * @param {unknown} value
  * @param {string} what
