@@ -13,7 +13,9 @@ export default [
       globals: { ...globals.browser, ...globals.node },
     },
     rules: {
-      'no-unused-vars': ['error', { argsIgnorePattern: '^_', caughtErrors: 'none' }],
+      'no-unused-vars': ['error', { argsIgnorePattern: '^_', caughtErrors: 'none', ignoreRestSiblings: true }],
+      // Tests match aligned text (numbered source lines); literal spaces read better there.
+      'no-regex-spaces': 'off',
     },
   },
 ];

@@ -5,10 +5,13 @@ import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { afterAll, describe, expect, test } from 'vitest';
+import { afterAll, describe, expect, test, vi } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
 import { variants, outputs } from '../src/index.js';
+
+// Each test starts Node processes; on a busy two-core machine that takes seconds.
+vi.setConfig({ testTimeout: 60_000 });
 
 const COMMAND = fileURLToPath(new URL('../src/cli/main.js', import.meta.url));
 const folder = mkdtempSync(join(tmpdir(), 'webgl-cellular-cli-'));

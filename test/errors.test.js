@@ -18,7 +18,7 @@ function recordingContext({ lost = false } = {}) {
     {
       get(target, key) {
         if (key === 'isContextLost' || typeof target[key] !== 'function') return target[key];
-        return (...args) => calls.push(key);
+        return () => calls.push(key);
       },
     },
   );

@@ -5,10 +5,13 @@ import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync }
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { afterAll, beforeAll, expect, test } from 'vitest';
+import { afterAll, beforeAll, expect, test, vi } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
 import { variants } from '../src/index.js';
+
+// Each test starts Node processes; on a busy two-core machine that takes seconds.
+vi.setConfig({ testTimeout: 60_000 });
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
@@ -82,7 +85,7 @@ test('a Vite app bundles the root module and a ?raw .glsl file, and drops what i
     expect(snippetLength).toBeGreaterThan(1000);
     expect(outputs).toContain('F1');
   });
-}, 60_000);
+});
 
 test('TypeScript checks a consumer file against the shipped declarations', () => {
   const types = join(project, 'types');
@@ -90,7 +93,7 @@ test('TypeScript checks a consumer file against the shipped declarations', () =>
   const check = spawnSync(process.execPath, [tool('typescript', 'tsc'), '-p', join(types, 'tsconfig.json')], { cwd: types, encoding: 'utf8' });
   expect(check.stdout + check.stderr).toBe('');
   expect(check.status).toBe(0);
-}, 60_000);
+});
 
 test('the declarations of the public modules name no `any`', () => {
   const seen = new Map();
