@@ -1,0 +1,72 @@
+// The three.js example (playground/three.html), built by Vite and loaded in Debian's
+// Chromium: its ShaderMaterial draws cellular3D F1 equal to the CPU reference.
+import { dirname, join } from 'node:path';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { build, preview } from 'vite';
+import { afterAll, beforeAll, expect, test } from 'vitest';
+import * as cpu from '../src/cpu/index.js';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const ARGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
+const SIDE = 192;
+const TIME = 0.75;
+const TOLERANCE = 2; // of 255: the GPU's varying interpolation and 8-bit rounding
+const f32 = Math.fround;
+
+const outDir = mkdtempSync(join(tmpdir(), 'webgl-cellular-three-'));
+let server;
+let browser;
+
+beforeAll(async () => {
+  const config = { configFile: false, root: join(root, 'playground'), base: './', logLevel: 'warn' };
+  await build({ ...config, build: { outDir, emptyOutDir: true, chunkSizeWarningLimit: 1024, rollupOptions: { input: join(root, 'playground', 'three.html') } } });
+  server = await preview({ ...config, build: { outDir }, preview: { port: 0, host: '127.0.0.1' } });
+  browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: ARGS });
+}, 120_000);
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+  rmSync(outDir, { recursive: true, force: true });
+});
+
+test('the ShaderMaterial draws cellular3D F1 as the CPU reference computes it', async () => {
+  const page = await browser.newPage({ viewport: { width: SIDE, height: SIDE }, deviceScaleFactor: 1 });
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
+  await page.goto(`${server.resolvedUrls.local[0]}three.html?time=${TIME}`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30_000 });
+
+  // Draw and read in one task, before the frame is composited and the buffer cleared.
+  const { width, height, cells, pixels } = await page.evaluate((time) => {
+    const { renderer, cells, draw } = window.cellularExample;
+    draw(time);
+    const gl = renderer.getContext();
+    const data = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);
+    gl.readPixels(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    return { width: gl.drawingBufferWidth, height: gl.drawingBufferHeight, cells, pixels: Array.from(data) };
+  }, TIME);
+  expect(errors).toEqual([]);
+  expect([width, height]).toEqual([SIDE, SIDE]);
+
+  let worst = 0;
+  const seen = new Set();
+  for (let j = 0; j < height; j++) {
+    for (let i = 0; i < width; i++) {
+      const x = f32(f32((i + 0.5) / width) * cells);
+      const y = f32(f32((j + 0.5) / height) * cells);
+      const expected = Math.round(Math.min(1, cpu.cellular3D(x, y, TIME)[0]) * 255);
+      const n = 4 * (j * width + i);
+      seen.add(pixels[n]);
+      worst = Math.max(worst, Math.abs(pixels[n] - expected), Math.abs(pixels[n + 1] - expected), Math.abs(pixels[n + 2] - expected));
+    }
+  }
+  console.log(`three.js example: ${width * height} pixels against the CPU reference, max difference ${worst}/255`);
+  expect(seen.size).toBeGreaterThan(50);
+  expect(worst).toBeLessThanOrEqual(TOLERANCE);
+  await page.close();
+}, 60_000);
