@@ -49,6 +49,10 @@ function expectedSamples({ variant, output, width, height, scale, offset, z, jit
   return samples;
 }
 
+// Functions with a configurable form take --seed and --period; `plain` is one without.
+const configurable = Object.keys(variants).filter((name) => variants[name].configurable);
+const plain = Object.keys(variants).find((name) => !variants[name].configurable);
+
 const maxDifference = (a, b) => a.reduce((worst, value, n) => Math.max(worst, Math.abs(value - b[n])), 0);
 
 test('--help lists every function and output mapping, and exits 0', () => {
@@ -116,8 +120,8 @@ describe('bad arguments exit with code 2, a clear message, and no file', () => {
     [['--offset', '1'], /--offset takes 2 comma-separated numbers, got "1"/],
     [['--range', '1,0'], /--range needs MIN < MAX/],
     [['--depth', '12'], /--depth must be 8 or 16, got "12"/],
-    [['--seed', '7'], /cellular2D takes no --seed/],
-    [['--period', '0'], /--period must be an integer in \[1, 289\]/],
+    [['-f', plain, '--seed', '7'], new RegExp(`${plain} takes no --seed`)],
+    [['-f', plain, '--period', '4'], new RegExp(`${plain} takes no --period`)],
     [['--frobnicate'], /Unknown option '--frobnicate'/],
   ])('%j', (args, message) => {
     const here = freshFolder();
@@ -135,6 +139,40 @@ describe('bad arguments exit with code 2, a clear message, and no file', () => {
     [[join(folder, 'missing', 'out.png')], /the folder .*missing does not exist/],
   ])('output %j', (args, message) => {
     const { status, stderr } = run(args);
+    expect(stderr).toMatch(message);
+    expect(status).toBe(2);
+  });
+});
+
+describe.skipIf(configurable.length === 0)('--seed and --period', () => {
+  const variant = configurable[0];
+  const bakeTile = (extra) => {
+    const file = join(freshFolder(), 'tile.png');
+    const { status, stderr } = run(['-f', variant, '--size', '128', '--scale', '1/16', '--offset', '-3,5', ...extra, file]);
+    expect(status, stderr).toBe(0);
+    return readPng(file).samples;
+  };
+
+  test('--period 4 repeats the image every 4 cells (64 pixels), across and down', () => {
+    const samples = bakeTile(['--period', '4']);
+    for (let row = 0; row < 128; row++) {
+      for (let i = 0; i < 64; i++) expect(samples[row * 128 + i]).toBe(samples[row * 128 + i + 64]);
+    }
+    for (let n = 0; n < 64 * 128; n++) expect(samples[n]).toBe(samples[n + 64 * 128]);
+  });
+
+  test('a seed is a different pattern, the same on the GPU and the CPU', () => {
+    const seeded = bakeTile(['--seed', '5', '--period', '4']);
+    expect(maxDifference(bakeTile(['--cpu', '--seed', '5', '--period', '4']), seeded)).toBeLessThanOrEqual(1);
+    expect(maxDifference(bakeTile(['--seed', '6', '--period', '4']), seeded)).toBeGreaterThan(50);
+  });
+
+  test.each([
+    [['--seed', '289'], /--seed must be an integer in \[0, 288\], got "289"/],
+    [['--period', '0'], /--period must be an integer in \[1, 289\], got "0"/],
+    [['--period', '2,3,4,5'], /--period takes 1 or \d comma-separated numbers/],
+  ])('%j exits 2', (args, message) => {
+    const { status, stderr } = run(['-f', variant, ...args, join(freshFolder(), 'out.png')]);
     expect(stderr).toMatch(message);
     expect(status).toBe(2);
   });

@@ -42,8 +42,9 @@ Options:
       --offset X,Y      noise coordinate of the lower-left corner (default 0,0)
       --jitter J        feature point jitter in [0, 1] (default: the function's own)
   -z, --z Z             z coordinate of the 3D functions (default 0)
-      --seed N          integer seed, for functions that take one
-      --period X[,Y,Z]  tiling period in cells, for functions that tile
+      --seed N          which independent pattern, an integer in [0, 288]
+      --period N[,N,N]  tile every N cells, integers in [1, 289], one or one per axis
+                        (--seed and --period: for functions with a configurable form)
       --range MIN,MAX   values shown from black to white, clamped (default 0,1)
       --depth 8|16      bits per pixel (default 8)
       --cpu             use the CPU reference even when headless-gl works
@@ -87,16 +88,35 @@ function choice(text, table, flag) {
 }
 
 /**
- * Seed and period belong to the functions that declare them in their variants entry
- * (`seed: true`, `period: true`); the renderer takes them under the same names.
+ * Seed and period belong to the functions whose variants entry names a `configurable`
+ * counterpart (cellular2D has cellularPeriodic2D, say); the bake then draws that one.
  */
-function functionParameter(variant, flag, value) {
-  if (value === undefined) return undefined;
-  if (!variants[variant][flag]) {
-    const takers = Object.keys(variants).filter((name) => variants[name][flag]);
-    throw new UsageError(`${variant} takes no --${flag}; ${takers.length ? `functions that do: ${takers.join(', ')}` : 'no function in this version does'}`);
-  }
-  return value;
+function requireConfigurable(variant, flag) {
+  if (variants[variant].configurable) return;
+  const takers = Object.keys(variants).filter((name) => variants[name].configurable);
+  throw new UsageError(`${variant} takes no --${flag}; ${takers.length ? `functions that do: ${takers.join(', ')}` : 'no function in this version does'}`);
+}
+
+/** A period per axis from "N" (every axis) or one number per axis. */
+function period(text, variant) {
+  requireConfigurable(variant, 'period');
+  const axes = variants[variant].is3D ? 3 : 2;
+  const values = numbers(text, 'period', [1, axes]).map((p) => integer(String(p), 'period', 1, 289));
+  return values.length === 1 ? Array(axes).fill(values[0]) : values;
+}
+
+function seed(text, variant) {
+  requireConfigurable(variant, 'seed');
+  return integer(text, 'seed', 0, 288);
+}
+
+/** { seed, period } as given (either may be absent), or null when neither is. */
+function configurableSettings(values, variant) {
+  if (values.seed === undefined && values.period === undefined) return null;
+  return {
+    ...(values.seed === undefined ? {} : { seed: seed(values.seed, variant) }),
+    ...(values.period === undefined ? {} : { period: period(values.period, variant) }),
+  };
 }
 
 function outputFile(positionals) {
@@ -145,8 +165,6 @@ export function parseArguments(argv) {
   if (!(jitter >= 0 && jitter <= 1)) throw new UsageError(`--jitter must be in [0, 1], got "${values.jitter}"`);
   const depth = integer(values.depth, 'depth', 8, 16);
   if (depth !== 8 && depth !== 16) throw new UsageError(`--depth must be 8 or 16, got "${values.depth}"`);
-  const seed = values.seed === undefined ? undefined : integer(values.seed, 'seed', -(2 ** 31), 2 ** 31 - 1);
-  const period = values.period === undefined ? undefined : numbers(values.period, 'period', [1, 2, 3]).map((p) => integer(String(p), 'period', 1, 289));
 
   return {
     help: false,
@@ -158,8 +176,7 @@ export function parseArguments(argv) {
     offset: numbers(values.offset, 'offset', [2]),
     jitter,
     z: number(values.z, 'z'),
-    seed: functionParameter(variant, 'seed', seed),
-    period: functionParameter(variant, 'period', period),
+    configurable: configurableSettings(values, variant),
     range: [low, high],
     depth,
     cpu: values.cpu,

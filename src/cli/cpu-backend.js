@@ -5,12 +5,15 @@ import { variants } from '../variants.js';
 const f32 = Math.fround;
 
 /**
- * @param {{ variant: string, output: string, width: number, scale: number, jitter: number, z: number }} options
+ * @param {{ variant: string, output: string, width: number, scale: number, jitter: number, z: number, configurable: object | null }} options
+ *   configurable: the seed and period of the function's configurable form, or null for the plain one
  */
-export function createCpuBackend({ variant, output, width, scale, jitter, z }) {
-  const cellular = cpu[variant];
+export function createCpuBackend({ variant, output, width, scale, jitter, z, configurable }) {
+  const reference = cpu[configurable ? variants[variant].configurable.name : variant];
+  // The configurable form takes its settings after the point and the jitter.
+  const cellular = configurable ? (...point) => reference(...point, configurable) : reference;
   const map = cpu.outputs[output];
-  if (typeof cellular !== 'function' || !map) throw new Error(`the CPU reference has no ${variant} ${output} yet; run with headless-gl`);
+  if (typeof reference !== 'function' || !map) throw new Error(`the CPU reference has no ${variant} ${output} yet; run with headless-gl`);
   const is3D = variants[variant].is3D;
   const step = f32(scale);
   return {

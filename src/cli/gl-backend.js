@@ -28,17 +28,17 @@ export async function openHeadlessGL() {
 
 /**
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant: any, output: any, width: number, height: number, scale: number, offset: number[], jitter: number, z: number, seed?: number, period?: number[] }} options
+ * @param {{ variant: any, output: any, width: number, height: number, scale: number, offset: number[], jitter: number, z: number, configurable: object | null }} options
+ *   configurable: the seed and period of the function's configurable form, or null for the plain one
  */
 export function createGLBackend(gl, options) {
-  const { variant, output, width, scale, jitter, z, seed, period } = options;
-  const renderer = createCellularRenderer(gl, { variant, output });
+  const { variant, output, width, scale, jitter, z, configurable } = options;
+  const renderer = createCellularRenderer(gl, { variant, output, ...(configurable && { configurable: true }) });
   const target = createFloatTarget(gl, width, strips(options)[0].rows);
-  const extra = { ...(seed === undefined ? {} : { seed }), ...(period === undefined ? {} : { period }) };
   return {
     name: `headless-gl (${gl.getParameter(gl.RENDERER)})`,
     renderStrip({ rows, offset }) {
-      renderer.render({ scale, offset: [offset[0], offset[1]], jitter, z, target, ...extra });
+      renderer.render({ scale, offset: [offset[0], offset[1]], jitter, z, target, ...configurable });
       const rgba = target.read();
       const values = new Float32Array(width * rows);
       for (let n = 0; n < values.length; n++) values[n] = rgba[4 * n];

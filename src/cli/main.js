@@ -25,9 +25,6 @@ async function main(argv) {
     return;
   }
   const { width, height, variant, output, depth, file } = options;
-  if (options.cpu && (options.seed !== undefined || options.period !== undefined)) {
-    throw new UsageError('--seed and --period need headless-gl: the CPU path takes neither yet');
-  }
   const backend = await chooseBackend(options);
   log(`rendering ${width}×${height} ${variant} ${output} with ${backend.name}`);
   let values;
