@@ -36,10 +36,12 @@ afterAll(() => rmSync(project, { recursive: true, force: true }));
 test('the package holds the sources, the built GLSL and types, and nothing else', () => {
   const files = packed.files.map((file) => file.path).sort();
   const tracked = execFileSync('git', ['ls-files', '--cached', '--others', '--exclude-standard', 'src'], { cwd: root, encoding: 'utf8' }).split('\n').filter(Boolean);
-  const allowed = new Set(['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', ...tracked]);
-  const unexpected = files.filter((file) => !allowed.has(file) && !/^dist\/glsl\/\w+\.glsl$/.test(file) && !/^dist\/types\/[\w/-]+\.d\.ts$/.test(file));
-  expect(unexpected).toEqual([]);
-  for (const file of [...allowed, ...Object.keys(variants).map((name) => `dist/glsl/${name}.glsl`)]) expect(files).toContain(file);
+  // Built files only for what is there now: a snippet per public glsl/ file, a declaration per module.
+  const snippets = readdirSync(join(root, 'glsl')).filter((file) => /^[A-Za-z_]\w*\.glsl$/.test(file));
+  const declarations = tracked.filter((file) => !file.startsWith('src/cli/')).map((file) => file.replace(/^src\/(.*)\.js$/, 'dist/types/$1.d.ts'));
+  const expected = ['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', ...tracked, ...snippets.map((file) => `dist/glsl/${file}`), ...declarations];
+  expect(files).toEqual(expected.sort());
+  for (const name of Object.keys(variants)) expect(files).toContain(`dist/glsl/${name}.glsl`);
   for (const target of [pkg.types, pkg.bin['webgl-cellular'], ...Object.values(pkg.exports).flatMap((entry) => (typeof entry === 'string' ? [entry] : Object.values(entry)))]) {
     if (!target.includes('*')) expect(files).toContain(target.replace(/^\.\//, ''));
   }

@@ -3,12 +3,14 @@
 import {
   cellular2D,
   createCellularRenderer,
+  createCellularSampler,
   createFloatTarget,
   CellularError,
   outputs,
   variants,
   type CellularOutput,
   type CellularRenderer,
+  type CellularSampler,
   type CellularVariant,
   type FloatTarget,
 } from 'webgl-cellular';
@@ -32,6 +34,11 @@ function draw(gl: WebGL2RenderingContext): Float32Array {
   return pixels;
 }
 
+function sample(gl: WebGL2RenderingContext): Float32Array {
+  const sampler: CellularSampler = createCellularSampler(gl, { variant: 'cellular2x2' });
+  return sampler.sample(new Float32Array([0.5, 0.5, 3, 4]), { jitter: 0.8 });
+}
+
 function misuse(gl: WebGL2RenderingContext) {
   // @ts-expect-error: not a variant
   createCellularRenderer(gl, { variant: 'cellular4D' });
@@ -39,9 +46,11 @@ function misuse(gl: WebGL2RenderingContext) {
   createCellularRenderer(gl).render({ offset: 3 });
   // @ts-expect-error: the CPU 3D function needs z
   cellular3DOnCpu(1, 2);
+  // @ts-expect-error: points are a Float32Array
+  createCellularSampler(gl).sample([0.5, 0.5]);
 }
 
 const [f1, f2]: [number, number] = exactCellular2D(0.5, 0.5, 1, 'cellular2x2');
 const error: Error = new CellularError('message');
 
-export { fragment, names, defaultJitter, glslName, draw, misuse, f1, f2, error };
+export { fragment, names, defaultJitter, glslName, draw, sample, misuse, f1, f2, error };
