@@ -63,8 +63,9 @@ function number(text, flag) {
   return value;
 }
 
-function numbers(text, flag, counts) {
-  const values = text.split(',').map((part) => number(part, flag));
+/** Comma-separated values, each read by `read`, as many as one of `counts`. */
+function list(text, flag, counts, read = number) {
+  const values = text.split(',').map((part) => read(part, flag));
   if (!counts.includes(values.length)) throw new UsageError(`--${flag} takes ${counts.join(' or ')} comma-separated numbers, got "${text}"`);
   return values;
 }
@@ -101,7 +102,7 @@ function requireConfigurable(variant, flag) {
 function period(text, variant) {
   requireConfigurable(variant, 'period');
   const axes = variants[variant].is3D ? 3 : 2;
-  const values = numbers(text, 'period', [1, axes]).map((p) => integer(String(p), 'period', 1, 289));
+  const values = list(text, 'period', [1, axes], (part) => integer(part, 'period', 1, 289));
   return values.length === 1 ? Array(axes).fill(values[0]) : values;
 }
 
@@ -157,14 +158,13 @@ export function parseArguments(argv) {
   if (values.help) return { help: true };
 
   const variant = choice(values.function, variants, 'function');
-  const [low, high] = numbers(values.range, 'range', [2]);
+  const [low, high] = list(values.range, 'range', [2]);
   if (!(low < high)) throw new UsageError(`--range needs MIN < MAX, got "${values.range}"`);
   const scale = number(values.scale, 'scale');
   if (!(scale > 0)) throw new UsageError(`--scale must be positive, got "${values.scale}"`);
   const jitter = values.jitter === undefined ? variants[variant].defaultJitter : number(values.jitter, 'jitter');
   if (!(jitter >= 0 && jitter <= 1)) throw new UsageError(`--jitter must be in [0, 1], got "${values.jitter}"`);
-  const depth = integer(values.depth, 'depth', 8, 16);
-  if (depth !== 8 && depth !== 16) throw new UsageError(`--depth must be 8 or 16, got "${values.depth}"`);
+  if (values.depth !== '8' && values.depth !== '16') throw new UsageError(`--depth must be 8 or 16, got "${values.depth}"`);
 
   return {
     help: false,
@@ -173,12 +173,12 @@ export function parseArguments(argv) {
     output: choice(values.output, outputs, 'output'),
     ...size(values.size),
     scale,
-    offset: numbers(values.offset, 'offset', [2]),
+    offset: list(values.offset, 'offset', [2]),
     jitter,
     z: number(values.z, 'z'),
     configurable: configurableSettings(values, variant),
     range: [low, high],
-    depth,
+    depth: Number(values.depth),
     cpu: values.cpu,
     quiet: values.quiet,
   };
