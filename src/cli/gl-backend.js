@@ -38,7 +38,7 @@ export function createGLBackend(gl, options) {
   return {
     name: `headless-gl (${gl.getParameter(gl.RENDERER)})`,
     renderStrip({ rows, offset }) {
-      renderer.render({ scale, offset: [offset[0], offset[1]], jitter, z, target, ...configurable });
+      renderer.render({ scale, offset, jitter, z, target, ...configurable });
       const rgba = target.read();
       const values = new Float32Array(width * rows);
       for (let n = 0; n < values.length; n++) values[n] = rgba[4 * n];

@@ -16,9 +16,10 @@ export function encodePng(values, { width, height, range: [low, high], depth }) 
     const t = (values[n] - low) / (high - low);
     samples[n] = Math.round(Math.min(1, Math.max(0, t)) * max);
   }
-  const png = new pngjs.PNG({ width, height, colorType: 0, inputColorType: 0, bitDepth: depth, inputHasAlpha: false });
-  png.data = depth === 16 ? samples : Buffer.from(samples.buffer);
-  return pngjs.PNG.sync.write(png, { colorType: 0, inputColorType: 0, bitDepth: depth, inputHasAlpha: false });
+  // Sized after construction, so pngjs allocates no RGBA buffer of its own.
+  const png = Object.assign(new pngjs.PNG(), { width, height, data: depth === 16 ? samples : Buffer.from(samples.buffer) });
+  // Colour type 0 is greyscale, in and out: one sample a pixel, no alpha.
+  return pngjs.PNG.sync.write(png, { colorType: 0, inputColorType: 0, inputHasAlpha: false, bitDepth: depth });
 }
 
 /** The temporary file a write to `file` goes through. */
