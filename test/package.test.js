@@ -89,10 +89,11 @@ test('a Vite app bundles the root module and a ?raw .glsl file, and drops what i
   });
 });
 
-test('TypeScript checks a consumer file against the shipped declarations', () => {
+// Node's resolution (the consumer's tsconfig) and a bundler's (Vite's TypeScript template).
+test.each([[[]], [['--module', 'preserve', '--moduleResolution', 'bundler']]])('TypeScript checks a consumer file against the shipped declarations %j', (flags) => {
   const types = join(project, 'types');
   cpSync(join(root, 'test', 'types'), types, { recursive: true });
-  const check = spawnSync(process.execPath, [tool('typescript', 'tsc'), '-p', join(types, 'tsconfig.json')], { cwd: types, encoding: 'utf8' });
+  const check = spawnSync(process.execPath, [tool('typescript', 'tsc'), '-p', join(types, 'tsconfig.json'), ...flags], { cwd: types, encoding: 'utf8' });
   expect(check.stdout + check.stderr).toBe('');
   expect(check.status).toBe(0);
 });
