@@ -13,8 +13,10 @@ export function createCpuBackend({ variant, output, width, scale, jitter, z, con
   // The configurable form takes its settings after the point and the jitter.
   const cellular = configurable ? (...point) => reference(...point, configurable) : reference;
   const map = cpu.outputs[output];
-  if (typeof reference !== 'function' || !map) throw new Error(`the CPU reference has no ${variant} ${output} yet; run with headless-gl`);
   const is3D = variants[variant].is3D;
+  // The output mappings here read [F1, F2]; a function that returns more is for the GPU path.
+  const probe = typeof reference === 'function' ? cellular(0.5, 0.5, ...(is3D ? [0.5] : []), jitter) : null;
+  if (!map || !Array.isArray(probe) || probe.length !== 2) throw new Error(`the CPU path cannot draw ${variant} ${output} yet; run it through headless-gl`);
   const step = f32(scale);
   return {
     name: 'the CPU reference',
