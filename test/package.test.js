@@ -74,7 +74,7 @@ test('npx webgl-cellular works from the tarball, on the CPU reference when gl is
 
 test('a Vite app bundles the root module and a ?raw .glsl file, and drops what it does not use', () => {
   const app = join(project, 'app');
-  cpSync(join(root, 'test', 'package'), app, { recursive: true });
+  cpSync(join(root, 'test', 'vite-app'), app, { recursive: true });
   const build = spawnSync(process.execPath, [tool('vite', 'vite.js'), 'build'], { cwd: app, encoding: 'utf8' });
   expect(build.status, build.stderr).toBe(0);
   const assets = join(app, 'dist', 'assets');
