@@ -61,6 +61,13 @@ test('--help lists every function and output mapping, and exits 0', () => {
   for (const name of [...Object.keys(variants), ...Object.keys(outputs)]) expect(stdout).toContain(name);
 });
 
+test("the README's option table names the options --help names", () => {
+  const readme = readFileSync(new URL('../README.md', import.meta.url), 'utf8');
+  const section = readme.slice(readme.indexOf('## Command line'), readme.indexOf('\n## ', readme.indexOf('## Command line') + 1));
+  const options = (text) => [...new Set(text.match(/--[a-z]+/g))].sort();
+  expect(options(section.slice(section.indexOf('| option |')))).toEqual(options(run(['--help']).stdout));
+});
+
 describe.each([
   ['cellular3D', 'F2-F1', 16, [3.25, -2.5]],
   ['cellular2x2', 'F1', 8, [-289.5, 17]],

@@ -1,7 +1,7 @@
 // The three.js example (playground/three.html), built by Vite and loaded in Debian's
 // Chromium: its ShaderMaterial draws cellular3D F1 equal to the CPU reference.
 import { dirname, join } from 'node:path';
-import { mkdtempSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -31,6 +31,14 @@ afterAll(async () => {
   await browser?.close();
   await server?.close();
   rmSync(outDir, { recursive: true, force: true });
+});
+
+test("the README's three.js shaders are the example's", () => {
+  const shaders = (text) => [...text.matchAll(/(vertex|fragment)Shader: \/\* glsl \*\/ `([^`]*)`/g)].map(([, stage, body]) => [stage, body]);
+  const readme = readFileSync(join(root, 'README.md'), 'utf8');
+  const example = readFileSync(join(root, 'playground', 'three', 'main.js'), 'utf8');
+  expect(shaders(example)).toHaveLength(2);
+  expect(shaders(readme.slice(readme.indexOf('## With three.js')))).toEqual(shaders(example));
 });
 
 test('the ShaderMaterial draws cellular3D F1 as the CPU reference computes it', async () => {
