@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, test, vi } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
-import { variants, outputs } from '../src/index.js';
+import { variants, outputs, results } from '../src/index.js';
 
 // Each test starts Node processes; on a busy two-core machine that takes seconds.
 vi.setConfig({ testTimeout: 60_000 });
@@ -98,6 +98,23 @@ describe.each([
   });
 });
 
+// Every function, through the output that reads the most of what it returns.
+const showcase = Object.entries(variants).map(([variant, { returns }]) => [variant, results[returns].outputs.at(-1)]);
+
+test.each(showcase)('%s through %s: headless-gl and --cpu agree within one step', (variant, output) => {
+  // A power-of-two scale and offsets keep every pixel centre exact: both paths see one P.
+  const args = ['-f', variant, '--output', output, '--size', '40x24', '--scale', '1/8', '--offset', '-3,5.5', '-z', '0.25'];
+  const here = freshFolder();
+  const gl = run([...args, join(here, 'gl.png')]);
+  const onCpu = run(['--cpu', ...args, join(here, 'cpu.png')]);
+  expect(gl.status, gl.stderr).toBe(0);
+  expect(onCpu.status, onCpu.stderr).toBe(0);
+  expect(gl.stderr).toContain('with headless-gl');
+  const [a, b] = [readPng(join(here, 'gl.png')).samples, readPng(join(here, 'cpu.png')).samples];
+  expect(maxDifference(a, b)).toBeLessThanOrEqual(1);
+  expect(new Set(a).size).toBeGreaterThan(5);
+});
+
 test('without a display it says why and falls back to the CPU reference', () => {
   const file = join(freshFolder(), 'fallback.png');
   const { status, stderr } = run(['--size', '8', file], withoutDisplay());
@@ -121,6 +138,7 @@ describe('bad arguments exit with code 2, a clear message, and no file', () => {
     [['--size', '12x'], /--size must be a number/],
     [['--function', 'cellular4D'], /unknown --function "cellular4D"; use one of cellular2D, /],
     [['--output', 'F3'], /unknown --output "F3"; use one of F1, /],
+    [['-f', 'cellular2DEdge', '--output', 'F1'], /--output "F1" cannot show cellular2DEdge \(it returns float\); use one of value/],
     [['--jitter', '1.5'], /--jitter must be in \[0, 1\], got "1.5"/],
     [['--scale', '-1'], /--scale must be positive/],
     [['--scale', '1/0'], /--scale must be a number, got "1\/0"/],

@@ -35,7 +35,8 @@ afterAll(() => rmSync(project, { recursive: true, force: true }));
 
 test('the package holds the sources, the built GLSL and types, and nothing else', () => {
   const files = packed.files.map((file) => file.path).sort();
-  const tracked = execFileSync('git', ['ls-files', '--cached', '--others', '--exclude-standard', 'src'], { cwd: root, encoding: 'utf8' }).split('\n').filter(Boolean);
+  const listed = execFileSync('git', ['ls-files', '--cached', '--others', '--exclude-standard', 'src'], { cwd: root, encoding: 'utf8' });
+  const tracked = [...new Set(listed.split('\n').filter(Boolean))];
   // Built files only for what is there now: a snippet per public glsl/ file, a declaration per module.
   const snippets = readdirSync(join(root, 'glsl')).filter((file) => /^[A-Za-z_]\w*\.glsl$/.test(file));
   const declarations = tracked.filter((file) => !file.startsWith('src/cli/')).map((file) => file.replace(/^src\/(.*)\.js$/, 'dist/types/$1.d.ts'));

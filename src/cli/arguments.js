@@ -3,7 +3,7 @@
 import { existsSync, statSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import { variants, outputs } from '../variants.js';
+import { variants, outputs, results } from '../variants.js';
 
 export class UsageError extends Error {}
 
@@ -85,6 +85,16 @@ function size(text) {
 
 function choice(text, table, flag) {
   if (!Object.hasOwn(table, text)) throw new UsageError(`unknown --${flag} "${text}"; use one of ${Object.keys(table).join(', ')}`);
+  return text;
+}
+
+/** The output mapping, if it can read what the function returns. */
+function outputMapping(text, variant) {
+  choice(text, outputs, 'output');
+  const { returns } = variants[variant];
+  if (!results[returns].outputs.includes(text)) {
+    throw new UsageError(`--output "${text}" cannot show ${variant} (it returns ${returns}); use one of ${results[returns].outputs.join(', ')}`);
+  }
   return text;
 }
 
@@ -170,7 +180,7 @@ export function parseArguments(argv) {
     help: false,
     file: outputFile(positionals),
     variant,
-    output: choice(values.output, outputs, 'output'),
+    output: outputMapping(values.output, variant),
     ...size(values.size),
     scale,
     offset: list(values.offset, 'offset', [2]),
