@@ -2,13 +2,15 @@
 // helpers that build WebGL2 programs around them. The CPU reference is webgl-cellular/cpu.
 export { cellular2D, cellular2x2, cellular3D, cellular2x2x2 } from './generated/glsl.js';
 export { cellular2DCell, cellular3DCell, cellular2DEdge, cellular3DEdge, cellular2DGrad, cellular3DGrad } from './generated/glsl.js';
-export { variants, outputs, results } from './variants.js';
+export { variants, outputs, outputsOf, results } from './variants.js';
 export { CellularError } from './checks.js';
 export { createProgramFromSources } from './webgl/program.js';
 export { renderProgramSources, sampleProgramSources } from './webgl/sources.js';
 export { createFloatTarget } from './webgl/float-target.js';
 export { createCellularRenderer } from './webgl/renderer.js';
 export { createCellularSampler } from './webgl/sampler.js';
+export { ramps } from './ramps.js';
+export { viewSnippetSource } from './webgl/sources.js';
 
 /** @typedef {import('./variants.js').CellularVariant} CellularVariant */
 /** @typedef {import('./variants.js').CellularOutput} CellularOutput */

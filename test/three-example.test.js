@@ -1,13 +1,14 @@
-// The three.js example (playground/three.html), built by Vite and loaded in Debian's
-// Chromium: its ShaderMaterial draws cellular3D F1 equal to the CPU reference.
+// The three.js example (playground/three.html), built with the playground's Vite config and
+// loaded in Debian's Chromium: its ShaderMaterial draws cellular3D F1 as the CPU reference.
 import { dirname, join } from 'node:path';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { build, preview } from 'vite';
+import { build } from 'vite';
 import { afterAll, beforeAll, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
+import { serveStatic } from './static-server.js';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const ARGS = ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
@@ -21,9 +22,9 @@ let server;
 let browser;
 
 beforeAll(async () => {
-  const config = { configFile: false, root: join(root, 'playground'), base: './', logLevel: 'warn' };
-  await build({ ...config, build: { outDir, emptyOutDir: true, chunkSizeWarningLimit: 1024, rollupOptions: { input: join(root, 'playground', 'three.html') } } });
-  server = await preview({ ...config, build: { outDir }, preview: { port: 0, host: '127.0.0.1' } });
+  // Its own output folder, so the playground's browser test can build at the same time.
+  await build({ configFile: join(root, 'playground', 'vite.config.js'), logLevel: 'warn', build: { outDir } });
+  server = await serveStatic(outDir, '/examples/');
   browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: ARGS });
 }, 120_000);
 
@@ -46,7 +47,7 @@ test('the ShaderMaterial draws cellular3D F1 as the CPU reference computes it', 
   const errors = [];
   page.on('pageerror', (error) => errors.push(error.message));
   page.on('console', (message) => message.type() === 'error' && errors.push(message.text()));
-  await page.goto(`${server.resolvedUrls.local[0]}three.html?time=${TIME}`);
+  await page.goto(`${server.url}three.html?time=${TIME}`);
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30_000 });
 
   // Draw and read in one task, before the frame is composited and the buffer cleared.
