@@ -3,7 +3,9 @@
 // view can show.
 import * as glsl from './generated/glsl.js';
 
-/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2' | 'cellular2DCell' | 'cellular3DCell' | 'cellular2DEdge' | 'cellular3DEdge' | 'cellular2DGrad' | 'cellular3DGrad'} CellularVariant */
+/** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2' | 'cellular2DCell' | 'cellular3DCell' | 'cellular2DEdge' | 'cellular3DEdge' | 'cellular2DGrad' | 'cellular3DGrad'
+ *   | 'cellular2x2Exact' | 'cellular2x2x2Exact'
+ *   | 'cellular2DInt' | 'cellular2x2Int' | 'cellular3DInt' | 'cellular2x2x2Int' | 'cellular2x2ExactInt' | 'cellular2x2x2ExactInt'} CellularVariant */
 /** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2' | 'value' | 'cell value' | 'shaded'} CellularOutput */
 
 /**
@@ -12,6 +14,7 @@ import * as glsl from './generated/glsl.js';
  * @property {boolean} is3D whether the function takes a vec3
  * @property {number} defaultJitter the jitter of the one-argument overload
  * @property {string} returns the GLSL type of its result, a key of `results`
+ * @property {boolean} [integerHash] hashes integer cells, needs WebGL2, and also takes a cell and a fraction
  */
 
 /** Freezes a table and each entry. Called as pure, so a bundle that never reads the table drops it. */
@@ -21,9 +24,10 @@ function freezeTable(table) {
 }
 
 /**
- * Every cellular function: its GLSL source, whether it takes a vec3, its default jitter, and
- * `returns`, the GLSL type of its result (a key of `results`). A bundle that never reads
- * this table leaves out the snippets it names.
+ * Every cellular function: its GLSL source, whether it takes a vec3, its default jitter,
+ * `returns`, the GLSL type of its result (a key of `results`), and (integerHash) whether it
+ * hashes integer cells, needs WebGL2, and also takes a cell and a fraction. A bundle that
+ * never reads this table leaves out the snippets it names.
  * @type {Readonly<Record<CellularVariant, Readonly<CellularVariantInfo>>>}
  */
 export const variants = /* @__PURE__ */ freezeTable({
@@ -37,6 +41,17 @@ export const variants = /* @__PURE__ */ freezeTable({
   cellular3DEdge: { source: glsl.cellular3DEdge, is3D: true, defaultJitter: 1, returns: 'float' },
   cellular2DGrad: { source: glsl.cellular2DGrad, is3D: false, defaultJitter: 1, returns: 'cellularGrad2D' },
   cellular3DGrad: { source: glsl.cellular3DGrad, is3D: true, defaultJitter: 1, returns: 'cellularGrad3D' },
+  // The largest jitters at which these 2x2 and 2x2x2 searches still find the exact F1.
+  cellular2x2Exact: { source: glsl.cellular2x2Exact, is3D: false, defaultJitter: 7 / 12, returns: 'vec2' },
+  cellular2x2x2Exact: { source: glsl.cellular2x2x2Exact, is3D: true, defaultJitter: 42 / 107, returns: 'vec2' },
+  // The integer-hash family (WebGL2 only): pcg3d of the int cell index, no 289-cell period;
+  // each also takes (ivecN cell, vecN fraction).
+  cellular2DInt: { source: glsl.cellular2DInt, is3D: false, defaultJitter: 1, returns: 'vec2', integerHash: true },
+  cellular2x2Int: { source: glsl.cellular2x2Int, is3D: false, defaultJitter: 0.8, returns: 'vec2', integerHash: true },
+  cellular3DInt: { source: glsl.cellular3DInt, is3D: true, defaultJitter: 1, returns: 'vec2', integerHash: true },
+  cellular2x2x2Int: { source: glsl.cellular2x2x2Int, is3D: true, defaultJitter: 0.8, returns: 'vec2', integerHash: true },
+  cellular2x2ExactInt: { source: glsl.cellular2x2ExactInt, is3D: false, defaultJitter: 7 / 12, returns: 'vec2', integerHash: true },
+  cellular2x2x2ExactInt: { source: glsl.cellular2x2x2ExactInt, is3D: true, defaultJitter: 42 / 107, returns: 'vec2', integerHash: true },
 });
 
 /**

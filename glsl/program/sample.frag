@@ -3,8 +3,16 @@
 // the order of floats in src/variants.js (results). A vec2(F1, F2) is one part,
 // vec4(F1, F2, 0, 1). The points reach the function bit for bit, so the GPU and the CPU
 // reference see the same float32 inputs. The JS helper defines CELLULAR_FUNCTION and, for
-// a vec3 function, CELLULAR_3D.
+// a vec3 function, CELLULAR_3D. With CELLULAR_CELLS the points are fractions, for the
+// entry points that take (ivecN cell, vecN fraction), and two more RGBA32F textures hold
+// each int cell as high * 65536 + low: both parts are integers below 2^24, so float32
+// carries them exactly (not every implementation uploads an int texture from JS:
+// headless-gl takes no Int32Array).
 uniform highp sampler2D u_points;
+#ifdef CELLULAR_CELLS
+uniform highp sampler2D u_cellHigh;
+uniform highp sampler2D u_cellLow;
+#endif
 uniform float u_jitter;
 uniform int u_part;
 
@@ -40,10 +48,20 @@ vec4 cellularPart(cellularGrad3D g, int part) {
 #endif
 
 void main() {
-  vec4 point = texelFetch(u_points, ivec2(gl_FragCoord.xy), 0);
+  ivec2 texel = ivec2(gl_FragCoord.xy);
+  vec4 point = texelFetch(u_points, texel, 0);
+#ifdef CELLULAR_CELLS
+  ivec4 cell = ivec4(texelFetch(u_cellHigh, texel, 0)) * 65536 + ivec4(texelFetch(u_cellLow, texel, 0));
+#ifdef CELLULAR_3D
+  cellularColor = cellularPart(CELLULAR_FUNCTION(cell.xyz, point.xyz, u_jitter), u_part);
+#else
+  cellularColor = cellularPart(CELLULAR_FUNCTION(cell.xy, point.xy, u_jitter), u_part);
+#endif
+#else
 #ifdef CELLULAR_3D
   cellularColor = cellularPart(CELLULAR_FUNCTION(point.xyz, u_jitter), u_part);
 #else
   cellularColor = cellularPart(CELLULAR_FUNCTION(point.xy, u_jitter), u_part);
+#endif
 #endif
 }
