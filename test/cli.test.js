@@ -98,8 +98,14 @@ describe.each([
   });
 });
 
-// Every function, through the output that reads the most of what it returns.
-const showcase = Object.entries(variants).map(([variant, { returns }]) => [variant, results[returns].outputs.at(-1)]);
+// One function of each kind (result type, dimension, hash), through the output that reads
+// the most of what it returns: each kind takes its own path through both backends.
+const kinds = new Map();
+for (const [variant, { returns, is3D, integerHash }] of Object.entries(variants)) {
+  const kind = `${returns} ${is3D} ${Boolean(integerHash)}`;
+  if (!kinds.has(kind)) kinds.set(kind, [variant, results[returns].outputs.at(-1)]);
+}
+const showcase = [...kinds.values()];
 
 test.each(showcase)('%s through %s: headless-gl and --cpu agree within one step', (variant, output) => {
   // A power-of-two scale and offsets keep every pixel centre exact: both paths see one P.
