@@ -5,7 +5,8 @@ import * as glsl from './generated/glsl.js';
 
 /** @typedef {'cellular2D' | 'cellular2x2' | 'cellular3D' | 'cellular2x2x2' | 'cellular2DCell' | 'cellular3DCell' | 'cellular2DEdge' | 'cellular3DEdge' | 'cellular2DGrad' | 'cellular3DGrad'
  *   | 'cellular2x2Exact' | 'cellular2x2x2Exact'
- *   | 'cellular2DInt' | 'cellular2x2Int' | 'cellular3DInt' | 'cellular2x2x2Int' | 'cellular2x2ExactInt' | 'cellular2x2x2ExactInt'} CellularVariant */
+ *   | 'cellular2DInt' | 'cellular2x2Int' | 'cellular3DInt' | 'cellular2x2x2Int' | 'cellular2x2ExactInt' | 'cellular2x2x2ExactInt'
+ *   | 'cellularSlice2D'} CellularVariant */
 /** @typedef {'F1' | 'F2' | 'F2-F1' | 'F1*F2' | 'value' | 'cell value' | 'shaded'} CellularOutput */
 
 /**
@@ -15,25 +16,47 @@ import * as glsl from './generated/glsl.js';
  * @property {number} defaultJitter the jitter of the one-argument overload
  * @property {string} returns the GLSL type of its result, a key of `results`
  * @property {boolean} [integerHash] hashes integer cells, needs WebGL2, and also takes a cell and a fraction
+ * @property {{ name: string, source: string }} [configurable] the counterpart that takes a period, a seed and a metric
  */
 
-/** Freezes a table and each entry. Called as pure, so a bundle that never reads the table drops it. */
+/**
+ * Freezes a table and each entry. Called as pure, so a bundle that never reads the table drops it.
+ * @template T
+ * @param {T} table
+ * @returns {Readonly<T>}
+ */
 function freezeTable(table) {
-  for (const entry of Object.values(table)) Object.freeze(entry);
+  for (const entry of Object.values(table)) {
+    if (entry.configurable) Object.freeze(entry.configurable);
+    Object.freeze(entry);
+  }
   return Object.freeze(table);
 }
 
 /**
  * Every cellular function: its GLSL source, whether it takes a vec3, its default jitter,
  * `returns`, the GLSL type of its result (a key of `results`), and (integerHash) whether it
- * hashes integer cells, needs WebGL2, and also takes a cell and a fraction. A bundle that
- * never reads this table leaves out the snippets it names.
+ * hashes integer cells, needs WebGL2, and also takes a cell and a fraction, and where there
+ * is one, its configurable counterpart (period, seed and metric) as `configurable: { name, source }`.
+ * A bundle that never reads this table leaves out the snippets it names.
  * @type {Readonly<Record<CellularVariant, Readonly<CellularVariantInfo>>>}
  */
 export const variants = /* @__PURE__ */ freezeTable({
-  cellular2D: { source: glsl.cellular2D, is3D: false, defaultJitter: 1, returns: 'vec2' },
+  cellular2D: {
+    source: glsl.cellular2D,
+    is3D: false,
+    defaultJitter: 1,
+    returns: 'vec2',
+    configurable: { name: 'cellularPeriodic2D', source: glsl.cellularPeriodic2D },
+  },
   cellular2x2: { source: glsl.cellular2x2, is3D: false, defaultJitter: 0.8, returns: 'vec2' },
-  cellular3D: { source: glsl.cellular3D, is3D: true, defaultJitter: 1, returns: 'vec2' },
+  cellular3D: {
+    source: glsl.cellular3D,
+    is3D: true,
+    defaultJitter: 1,
+    returns: 'vec2',
+    configurable: { name: 'cellularPeriodic3D', source: glsl.cellularPeriodic3D },
+  },
   cellular2x2x2: { source: glsl.cellular2x2x2, is3D: true, defaultJitter: 0.8, returns: 'vec2' },
   cellular2DCell: { source: glsl.cellular2DCell, is3D: false, defaultJitter: 1, returns: 'cellularCell2D' },
   cellular3DCell: { source: glsl.cellular3DCell, is3D: true, defaultJitter: 1, returns: 'cellularCell3D' },
@@ -52,6 +75,24 @@ export const variants = /* @__PURE__ */ freezeTable({
   cellular2x2x2Int: { source: glsl.cellular2x2x2Int, is3D: true, defaultJitter: 0.8, returns: 'vec2', integerHash: true },
   cellular2x2ExactInt: { source: glsl.cellular2x2ExactInt, is3D: false, defaultJitter: 7 / 12, returns: 'vec2', integerHash: true },
   cellular2x2x2ExactInt: { source: glsl.cellular2x2x2ExactInt, is3D: true, defaultJitter: 42 / 107, returns: 'vec2', integerHash: true },
+  cellularSlice2D: { source: glsl.cellularSlice2D, is3D: false, defaultJitter: 1, returns: 'vec2' },
+});
+
+/** @typedef {'euclidean' | 'manhattan' | 'chebyshev'} CellularMetric */
+
+/** Metrics of the configurable functions: the value CELLULAR_METRIC is defined to. */
+export const metrics = Object.freeze({
+  euclidean: 'CELLULAR_EUCLIDEAN',
+  manhattan: 'CELLULAR_MANHATTAN',
+  chebyshev: 'CELLULAR_CHEBYSHEV',
+});
+
+/** @typedef {'fbm' | 'ridged'} CellularFractal */
+
+/** Fractal sums over any function and output: the GLSL function and its source. */
+export const fractals = /* @__PURE__ */ freezeTable({
+  fbm: { name: 'cellularFbm', source: glsl.cellularFbm },
+  ridged: { name: 'cellularRidged', source: glsl.cellularRidged },
 });
 
 /**

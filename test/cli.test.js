@@ -199,7 +199,7 @@ describe.skipIf(configurable.length === 0)('--seed and --period', () => {
   });
 
   test.each([
-    [['--seed', '289'], /--seed must be an integer in \[0, 288\], got "289"/],
+    [['--seed', '17'], /--seed must be an integer in \[0, 16\], got "17"/],
     [['--period', '0'], /--period must be an integer in \[1, 289\], got "0"/],
     [['--period', '2,3,4,5'], /--period takes 1 or \d comma-separated numbers/],
   ])('%j exits 2', (args, message) => {

@@ -42,7 +42,7 @@ Options:
       --offset X,Y      noise coordinate of the lower-left corner (default 0,0)
       --jitter J        feature point jitter in [0, 1] (default: the function's own)
   -z, --z Z             z coordinate of the 3D functions (default 0)
-      --seed N          which independent pattern, an integer in [0, 288]
+      --seed N          which independent pattern, an integer in [0, 16]
       --period N[,N,N]  tile every N cells, integers in [1, 289], one or one per axis
                         (--seed and --period: for functions with a configurable form)
       --range MIN,MAX   values shown from black to white, clamped (default 0,1)
@@ -118,7 +118,7 @@ function period(text, variant) {
 
 function seed(text, variant) {
   requireConfigurable(variant, 'seed');
-  return integer(text, 'seed', 0, 288);
+  return integer(text, 'seed', 0, 16);
 }
 
 /** { seed, period } as given (either may be absent), or null when neither is. */

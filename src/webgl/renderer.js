@@ -6,6 +6,7 @@ import { ramps } from '../ramps.js';
 import { createProgramFromSources } from './program.js';
 import { renderProgramSources } from './sources.js';
 import { checkFloatTarget } from './float-target.js';
+import { checkFeatures, checkParameters, parameterLocations, parameterNames, setParameters } from './parameters.js';
 
 /**
  * @typedef {object} RenderParams
@@ -16,6 +17,11 @@ import { checkFloatTarget } from './float-target.js';
  * @property {number} [contrast=1] with a ramp: the value's contrast about 0.5, at least 0
  * @property {boolean} [invert=false] with a ramp: turn the toned value over (1 − t)
  * @property {import('./float-target.js').FloatTarget | null} [target=null] null: the canvas
+ * @property {number[]} [period] configurable only: integers in [1, 289] per axis (289: untiled)
+ * @property {number} [seed=0] configurable only: an integer in [0, 16]
+ * @property {number} [octaves=4] fractal only: an integer in [1, 12]
+ * @property {number} [lacunarity=2] fractal only: frequency factor between octaves
+ * @property {number} [gain=0.5] fractal only: weight factor between octaves
  */
 
 /**
@@ -33,15 +39,18 @@ const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'contrast', 'invert', 'ta
 /**
  * Builds the program for one cellular function and output mapping, and optionally a colour
  * ramp (which makes the program's colour ramp(tone(value)) instead of the raw value).
+ * `configurable: true` draws the variant's configurable counterpart (cellularPeriodic2D or
+ * cellularPeriodic3D: period and seed per draw, `metric` at compile time); `fractal` draws
+ * a sum of octaves of the output ('fbm' or 'ridged').
  * @param {WebGL2RenderingContext} gl
  * @param {{ variant?: import('../variants.js').CellularVariant, output?: import('../variants.js').CellularOutput,
- *   ramp?: import('../ramps.js').CellularRamp | null }} [options]
+ *   ramp?: import('../ramps.js').CellularRamp | null } & import('./sources.js').ProgramFeatures} [options]
  * @returns {CellularRenderer}
  */
 export function createCellularRenderer(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant', 'output', 'ramp'], 'createCellularRenderer');
-  const { variant = 'cellular2D', output = 'F1', ramp = null } = options;
+  checkKeys(options, ['variant', 'output', 'ramp', 'configurable', 'metric', 'fractal'], 'createCellularRenderer');
+  const { variant = 'cellular2D', output = 'F1', ramp = null, ...requested } = options;
   checkChoice(variant, variants, 'variant');
   checkChoice(output, outputs, 'output');
   const { returns } = variants[variant];
@@ -49,8 +58,11 @@ export function createCellularRenderer(gl, options = {}) {
     throw new CellularError(`output "${output}" cannot show ${variant} (it returns ${returns}); use one of ${results[returns].outputs.join(', ')}`);
   }
   if (ramp !== null) checkChoice(ramp, ramps, 'ramp');
+  const features = checkFeatures(variant, requested);
+  const renderKeys = [...RENDER_KEYS, ...parameterNames(features)];
 
-  const program = createProgramFromSources(gl, renderProgramSources(variant, output, ramp));
+  const program = createProgramFromSources(gl, renderProgramSources(variant, output, ramp, features));
+  const parameters = parameterLocations(gl, program);
   const vertexArray = gl.createVertexArray();
   const uniform = (name) => gl.getUniformLocation(program, name);
   const locations = { scale: uniform('u_scale'), offset: uniform('u_offset'), jitter: uniform('u_jitter'), z: uniform('u_z'), contrast: uniform('u_contrast'), invert: uniform('u_invert') };
@@ -63,8 +75,9 @@ export function createCellularRenderer(gl, options = {}) {
     program,
     render(params = {}) {
       if (disposed) throw new CellularError(`render() on the disposed renderer "${variant} ${output}"`);
-      checkKeys(params, RENDER_KEYS, 'render');
-      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, contrast = 1, invert = false, target = null } = params;
+      checkKeys(params, renderKeys, 'render');
+      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, contrast = 1, invert = false, target = null, ...rest } = params;
+      const values = checkParameters(rest, variants[variant].is3D);
       checkPositive(scale, 'scale');
       if (!Array.isArray(offset) || offset.length !== 2) throw new CellularError(`offset must be [x, y], got ${JSON.stringify(offset)}`);
       checkNumber(offset[0], 'offset[0]');
@@ -83,6 +96,7 @@ export function createCellularRenderer(gl, options = {}) {
       gl.uniform2f(locations.offset, offset[0], offset[1]);
       gl.uniform1f(locations.jitter, jitter);
       gl.uniform1f(locations.z, z);
+      setParameters(gl, parameters, values);
       if (ramp) {
         gl.uniform1f(locations.contrast, contrast);
         gl.uniform1i(locations.invert, invert ? 1 : 0);

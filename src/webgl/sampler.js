@@ -5,6 +5,7 @@ import { variants, results } from '../variants.js';
 import { createProgramFromSources } from './program.js';
 import { sampleProgramSources } from './sources.js';
 import { createFloatTarget } from './float-target.js';
+import { checkFeatures, checkParameters, parameterLocations, parameterNames, setParameters } from './parameters.js';
 
 const ROW = 1024;
 
@@ -12,7 +13,7 @@ const ROW = 1024;
  * @typedef {object} CellularSampler
  * @property {import('../variants.js').CellularVariant} variant
  * @property {boolean} cells whether sample() takes integer cells and fractions
- * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array }) => Float32Array} sample
+ * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array, period?: number[], seed?: number }) => Float32Array} sample
  *   points as x, y (2D) or x, y, z (3D) triples, or, for a sampler made with `cells: true`,
  *   the fractions in [0, 1) of P = cell + fraction with the int32 cells in the same layout;
  *   returns, per point, the floats of the function's result in the order of `floats`
@@ -24,26 +25,31 @@ const ROW = 1024;
 /**
  * Builds a program that evaluates one cellular function at arbitrary points.
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../variants.js').CellularVariant, cells?: boolean }} [options]
- *   cells: call the (ivecN cell, vecN fraction) entry point of an integer-hash variant
+ * @param {{ variant?: import('../variants.js').CellularVariant, cells?: boolean, configurable?: boolean, metric?: import('../variants.js').CellularMetric }} [options]
+ *   cells: call the (ivecN cell, vecN fraction) entry point of an integer-hash variant;
+ *   configurable: evaluate the variant's configurable counterpart (period and seed per call,
+ *   `metric` at compile time), as createCellularRenderer does
  * @returns {CellularSampler}
  */
 export function createCellularSampler(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant', 'cells'], 'createCellularSampler');
-  const { variant = 'cellular2D', cells = false } = options;
+  checkKeys(options, ['variant', 'cells', 'configurable', 'metric'], 'createCellularSampler');
+  const { variant = 'cellular2D', cells = false, ...requested } = options;
   checkChoice(variant, variants, 'variant');
   if (typeof cells !== 'boolean') throw new CellularError(`cells must be true or false, got ${String(cells)}`);
   if (cells && !variants[variant].integerHash) {
     const integer = Object.keys(variants).filter((name) => variants[name].integerHash);
     throw new CellularError(`variant "${variant}" takes no integer cell; cells: true needs one of ${integer.join(', ')}`);
   }
+  const features = checkFeatures(variant, requested);
+  const sampleKeys = ['jitter', ...(cells ? ['cells'] : []), ...parameterNames(features)];
   const components = variants[variant].is3D ? 3 : 2;
   const { floats } = results[variants[variant].returns];
   const stride = floats.length;
   const parts = Math.ceil(stride / 4); // one draw writes four floats of each result
 
-  const program = createProgramFromSources(gl, sampleProgramSources(variant, { cells }));
+  const program = createProgramFromSources(gl, sampleProgramSources(variant, { cells, ...features }));
+  const parameters = parameterLocations(gl, program);
   const vertexArray = gl.createVertexArray();
   const uniform = (name) => gl.getUniformLocation(program, name);
   const locations = {
@@ -74,8 +80,9 @@ export function createCellularSampler(gl, options = {}) {
     floats,
     sample(points, sampleOptions = {}) {
       if (disposed) throw new CellularError(`sample() on the disposed sampler "${variant}"`);
-      checkKeys(sampleOptions, cells ? ['jitter', 'cells'] : ['jitter'], 'sample');
-      const { jitter = variants[variant].defaultJitter } = sampleOptions;
+      checkKeys(sampleOptions, sampleKeys, 'sample');
+      const { jitter = variants[variant].defaultJitter, period, seed } = sampleOptions;
+      const values = checkParameters({ period, seed }, variants[variant].is3D);
       checkNumber(jitter, 'jitter', 0, 1);
       if (!(points instanceof Float32Array) || points.length === 0 || points.length % components !== 0) {
         throw new CellularError(`points must be a non-empty Float32Array of ${components === 2 ? 'x, y pairs' : 'x, y, z triples'}`);
@@ -110,6 +117,7 @@ export function createCellularSampler(gl, options = {}) {
           gl.activeTexture(gl.TEXTURE0);
         }
         gl.uniform1f(locations.jitter, jitter);
+        setParameters(gl, parameters, values);
         gl.bindVertexArray(vertexArray);
         const result = new Float32Array(count * stride);
         for (let part = 0; part < parts; part++) {
