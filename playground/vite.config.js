@@ -5,7 +5,7 @@ import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const pages = { playground: resolve(here, 'index.html') };
+const pages = { playground: resolve(here, 'index.html'), three: resolve(here, 'three.html') };
 
 export default defineConfig({
   root: here,
@@ -13,6 +13,8 @@ export default defineConfig({
   build: {
     outDir: resolve(here, '../dist/playground'),
     emptyOutDir: true,
+    // three.js alone, in the three.js example, is about 700 kB.
+    chunkSizeWarningLimit: 1024,
     rolldownOptions: { input: pages },
   },
 });

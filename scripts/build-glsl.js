@@ -3,7 +3,7 @@
 // self-contained .glsl files in dist/glsl/ for the package's "./glsl/*" export).
 // A file whose name is a GLSL identifier (cellular2D.glsl) is a public snippet; the
 // others (cellular-hash.glsl) are helpers pulled in by `#include "name"` lines.
-import { readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -50,10 +50,10 @@ export function generatedModule() {
   const { snippets, program } = collectSources();
   const lines = ['// Generated from glsl/ by `npm run build:glsl`. Do not edit: edit glsl/ and rebuild.', ''];
   for (const [name, source] of Object.entries(snippets)) {
-    lines.push(`/** GLSL source of \`${name}\`, self-contained (helpers included, include-guarded). */`);
+    lines.push(`/** @type {string} GLSL source of \`${name}\`, self-contained (helpers included, include-guarded). */`);
     lines.push(`export const ${name} = ${literal(source)};`, '');
   }
-  lines.push('/** Program templates used by the WebGL2 helpers (internal). */');
+  lines.push('/** @type {Record<string, string>} Program templates used by the WebGL2 helpers (internal). */');
   lines.push('export const programTemplates = {');
   for (const [name, source] of Object.entries(program)) lines.push(`  ${JSON.stringify(name)}: ${literal(source)},`);
   lines.push('};', '');
@@ -62,7 +62,9 @@ export function generatedModule() {
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   mkdirSync(dirname(generatedPath), { recursive: true });
-  writeFileSync(generatedPath, generatedModule());
+  // Rewrite only on change: `npm pack` runs this while other tests may be importing the module.
+  const text = generatedModule();
+  if (!existsSync(generatedPath) || readFileSync(generatedPath, 'utf8') !== text) writeFileSync(generatedPath, text);
   if (process.argv.includes('--files')) {
     const out = join(root, 'dist', 'glsl');
     mkdirSync(out, { recursive: true });

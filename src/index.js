@@ -15,3 +15,10 @@ export { createCellularRenderer } from './webgl/renderer.js';
 export { createCellularSampler } from './webgl/sampler.js';
 export { ramps } from './ramps.js';
 export { viewSnippetSource } from './webgl/sources.js';
+
+/** @typedef {import('./variants.js').CellularVariant} CellularVariant */
+/** @typedef {import('./variants.js').CellularOutput} CellularOutput */
+/** @typedef {import('./webgl/renderer.js').CellularRenderer} CellularRenderer */
+/** @typedef {import('./webgl/renderer.js').RenderParams} RenderParams */
+/** @typedef {import('./webgl/sampler.js').CellularSampler} CellularSampler */
+/** @typedef {import('./webgl/float-target.js').FloatTarget} FloatTarget */

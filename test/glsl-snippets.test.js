@@ -20,6 +20,7 @@ describe.each(names)('%s', (name) => {
   const source = snippets[name];
 
   test('holds only ASCII characters (WebGL 1 refuses others, even in comments)', () => {
+    // eslint-disable-next-line no-control-regex -- the ASCII range starts at a control character
     expect(source).toMatch(/^[\x00-\x7f]*$/);
   });
 

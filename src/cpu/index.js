@@ -267,6 +267,11 @@ export function cellularRidged(basis, point, options = {}) {
 }
 
 /**
+ * cellular3DCell on the CPU: cellular3D with the nearest two feature points and their cells' values.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} [jitter=1] in [0, 1]
  * @returns {CellularCellResult}
  */
 export const cellular3DCell = (x, y, z, jitter = 1) => cellularCell([x, y, z], jitter);
@@ -313,3 +318,5 @@ export const cellular3DGrad = (x, y, z, jitter = 1) => cellularGrad([x, y, z], j
 export * from './integer-hash.js';
 
 export { fastCellular2D, fastCellular2x2, fastCellular3D, fastCellular2x2x2, FAST_AGREEMENT } from './fast.js';
+
+export { outputs } from './outputs.js';

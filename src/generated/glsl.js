@@ -1,6 +1,6 @@
 // Generated from glsl/ by `npm run build:glsl`. Do not edit: edit glsl/ and rebuild.
 
-/** GLSL source of `cellular2D`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2D`, self-contained (helpers included, include-guarded). */
 export const cellular2D = /* glsl */ `// webgl-cellular: cellular2D, 2D cellular (Worley) noise over a 3x3 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -107,7 +107,7 @@ vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2DBruteForce`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2DBruteForce`, self-contained (helpers included, include-guarded). */
 export const cellular2DBruteForce = /* glsl */ `// webgl-cellular: cellular2DBruteForce, the true F1 and F2 of cellular2D's feature points.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
 // search is ours. Written anew here.
@@ -174,7 +174,7 @@ vec2 cellular2DBruteForce(vec2 P) { return cellular2DBruteForce(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2DCell`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2DCell`, self-contained (helpers included, include-guarded). */
 export const cellular2DCell = /* glsl */ `// webgl-cellular: cellular2DCell, cellular2D that also says which cells are nearest.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -381,7 +381,7 @@ cellularCell2D cellular2DCell(vec2 P) { return cellular2DCell(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2DEdge`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2DEdge`, self-contained (helpers included, include-guarded). */
 export const cellular2DEdge = /* glsl */ `// webgl-cellular: cellular2DEdge, the exact distance from P to the edge of its Voronoi cell.
 // Feature points: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Two-pass edge
 // distance: Inigo Quilez, "Voronoi edges" (2012). Written anew here.
@@ -602,7 +602,7 @@ float cellular2DEdge(vec2 P) { return cellular2DEdge(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2DGrad`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2DGrad`, self-contained (helpers included, include-guarded). */
 export const cellular2DGrad = /* glsl */ `// webgl-cellular: cellular2DGrad, cellular2D with the analytic gradients of F1 and F2.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -808,7 +808,7 @@ cellularGrad2D cellular2DGrad(vec2 P) { return cellular2DGrad(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2DInt`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2DInt`, self-contained (helpers included, include-guarded). */
 export const cellular2DInt = /* glsl */ `// webgl-cellular: cellular2DInt, cellular2D with a 32-bit integer hash (WebGL2 only: uint).
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d (see
 // cellular-pcg.glsl). Written anew here.
@@ -943,7 +943,7 @@ vec2 cellular2DInt(vec2 P) { return cellular2DInt(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2`, self-contained (helpers included, include-guarded). */
 export const cellular2x2 = /* glsl */ `// webgl-cellular: cellular2x2, fast 2D cellular (Worley) noise over a 2x2 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -1040,7 +1040,7 @@ vec2 cellular2x2(vec2 P) { return cellular2x2(P, 0.8); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2Exact`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2Exact`, self-contained (helpers included, include-guarded). */
 export const cellular2x2Exact = /* glsl */ `// webgl-cellular: cellular2x2Exact, 2D cellular noise over a 2x2 search whose F1 is exact.
 // Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
 // bound: webgl-cellular. Written anew here.
@@ -1147,7 +1147,7 @@ vec2 cellular2x2Exact(vec2 P) { return cellular2x2Exact(P, 7.0 / 12.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2ExactInt`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2ExactInt`, self-contained (helpers included, include-guarded). */
 export const cellular2x2ExactInt = /* glsl */ `// webgl-cellular: cellular2x2ExactInt, cellular2x2Exact with a 32-bit integer hash (WebGL2
 // only: uint). Points: cellular2DInt's; block choice and bound: see cellular2x2Exact.glsl.
 // Written anew here.
@@ -1273,7 +1273,7 @@ vec2 cellular2x2ExactInt(vec2 P) { return cellular2x2ExactInt(P, 7.0 / 12.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2Int`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2Int`, self-contained (helpers included, include-guarded). */
 export const cellular2x2Int = /* glsl */ `// webgl-cellular: cellular2x2Int, cellular2x2 with a 32-bit integer hash (WebGL2 only: uint).
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d (see
 // cellular-pcg.glsl). Written anew here.
@@ -1396,7 +1396,7 @@ vec2 cellular2x2Int(vec2 P) { return cellular2x2Int(P, 0.8); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2x2`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2x2`, self-contained (helpers included, include-guarded). */
 export const cellular2x2x2 = /* glsl */ `// webgl-cellular: cellular2x2x2, fast 3D cellular (Worley) noise over a 2x2x2 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -1504,7 +1504,7 @@ vec2 cellular2x2x2(vec3 P) { return cellular2x2x2(P, 0.8); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2x2Exact`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2x2Exact`, self-contained (helpers included, include-guarded). */
 export const cellular2x2x2Exact = /* glsl */ `// webgl-cellular: cellular2x2x2Exact, 3D cellular noise over a 2x2x2 search whose F1 is exact.
 // Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
 // bound: webgl-cellular. Written anew here.
@@ -1620,7 +1620,7 @@ vec2 cellular2x2x2Exact(vec3 P) { return cellular2x2x2Exact(P, 42.0 / 107.0); }
 #endif
 `;
 
-/** GLSL source of `cellular2x2x2ExactInt`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2x2ExactInt`, self-contained (helpers included, include-guarded). */
 export const cellular2x2x2ExactInt = /* glsl */ `// webgl-cellular: cellular2x2x2ExactInt, cellular2x2x2Exact with a 32-bit integer hash
 // (WebGL2 only: uint). Points: cellular3DInt's; block choice and bound: see
 // cellular2x2x2Exact.glsl. Written anew here.
@@ -1757,7 +1757,7 @@ vec2 cellular2x2x2ExactInt(vec3 P) { return cellular2x2x2ExactInt(P, 42.0 / 107.
 #endif
 `;
 
-/** GLSL source of `cellular2x2x2Int`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular2x2x2Int`, self-contained (helpers included, include-guarded). */
 export const cellular2x2x2Int = /* glsl */ `// webgl-cellular: cellular2x2x2Int, cellular2x2x2 with a 32-bit integer hash (WebGL2 only:
 // uint). Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d
 // (see cellular-pcg.glsl). Written anew here.
@@ -1889,7 +1889,7 @@ vec2 cellular2x2x2Int(vec3 P) { return cellular2x2x2Int(P, 0.8); }
 #endif
 `;
 
-/** GLSL source of `cellular3D`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular3D`, self-contained (helpers included, include-guarded). */
 export const cellular3D = /* glsl */ `// webgl-cellular: cellular3D, 3D cellular (Worley) noise over a 3x3x3 cell search.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -2006,7 +2006,7 @@ vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular3DBruteForce`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular3DBruteForce`, self-contained (helpers included, include-guarded). */
 export const cellular3DBruteForce = /* glsl */ `// webgl-cellular: cellular3DBruteForce, the true F1 and F2 of cellular3D's feature points.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; the brute-force
 // search is ours. Written anew here.
@@ -2079,7 +2079,7 @@ vec2 cellular3DBruteForce(vec3 P) { return cellular3DBruteForce(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular3DCell`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular3DCell`, self-contained (helpers included, include-guarded). */
 export const cellular3DCell = /* glsl */ `// webgl-cellular: cellular3DCell, cellular3D that also says which cubes are nearest.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -2310,7 +2310,7 @@ cellularCell3D cellular3DCell(vec3 P) { return cellular3DCell(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular3DEdge`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular3DEdge`, self-contained (helpers included, include-guarded). */
 export const cellular3DEdge = /* glsl */ `// webgl-cellular: cellular3DEdge, the exact distance from P to the face of its Voronoi cell.
 // Feature points: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Two-pass edge
 // distance: Inigo Quilez, "Voronoi edges" (2012). Written anew here.
@@ -2560,7 +2560,7 @@ float cellular3DEdge(vec3 P) { return cellular3DEdge(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular3DGrad`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular3DGrad`, self-contained (helpers included, include-guarded). */
 export const cellular3DGrad = /* glsl */ `// webgl-cellular: cellular3DGrad, cellular3D with the analytic gradients of F1 and F2.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -2790,7 +2790,7 @@ cellularGrad3D cellular3DGrad(vec3 P) { return cellular3DGrad(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellular3DInt`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellular3DInt`, self-contained (helpers included, include-guarded). */
 export const cellular3DInt = /* glsl */ `// webgl-cellular: cellular3DInt, cellular3D with a 32-bit integer hash (WebGL2 only: uint).
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT; hash: pcg3d (see
 // cellular-pcg.glsl). Written anew here.
@@ -2931,7 +2931,7 @@ vec2 cellular3DInt(vec3 P) { return cellular3DInt(P, 1.0); }
 #endif
 `;
 
-/** GLSL source of `cellularFbm`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellularFbm`, self-contained (helpers included, include-guarded). */
 export const cellularFbm = /* glsl */ `// webgl-cellular: cellularFbm, a fractal (fBm) sum of octaves of any cellular function.
 //
 //   float cellularFbm(vec2 P, float jitter, int octaves, float lacunarity, float gain)
@@ -3175,7 +3175,7 @@ float cellularFbm(vec3 P, float jitter, int octaves, float lacunarity, float gai
 #endif
 `;
 
-/** GLSL source of `cellularPeriodic2D`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellularPeriodic2D`, self-contained (helpers included, include-guarded). */
 export const cellularPeriodic2D = /* glsl */ `// webgl-cellular: cellularPeriodic2D, cellular2D that tiles, takes a seed and a metric.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -3361,7 +3361,7 @@ vec2 cellularPeriodic2D(vec2 P, vec2 period) { return cellularPeriodic2D(P, peri
 #endif
 `;
 
-/** GLSL source of `cellularPeriodic3D`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellularPeriodic3D`, self-contained (helpers included, include-guarded). */
 export const cellularPeriodic3D = /* glsl */ `// webgl-cellular: cellularPeriodic3D, cellular3D that tiles, takes a seed and a metric.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
@@ -3554,7 +3554,7 @@ vec2 cellularPeriodic3D(vec3 P, vec3 period) { return cellularPeriodic3D(P, peri
 #endif
 `;
 
-/** GLSL source of `cellularRidged`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellularRidged`, self-contained (helpers included, include-guarded). */
 export const cellularRidged = /* glsl */ `// webgl-cellular: cellularRidged, a ridged fractal sum of octaves of any cellular function.
 //
 //   float cellularRidged(vec2 P, float jitter, int octaves, float lacunarity, float gain)
@@ -3798,7 +3798,7 @@ float cellularRidged(vec3 P, float jitter, int octaves, float lacunarity, float 
 #endif
 `;
 
-/** GLSL source of `cellularSlice2D`, self-contained (helpers included, include-guarded). */
+/** @type {string} GLSL source of `cellularSlice2D`, self-contained (helpers included, include-guarded). */
 export const cellularSlice2D = /* glsl */ `// webgl-cellular: cellularSlice2D, 2D cellular noise that looks like a slice of 3D noise.
 // Idea: Stefan Gustavson, "Cellular noise in GLSL" (2011): "with the addition of a z
 // displacement for each feature point", a 2D search can mimic a planar slice of the 3D
@@ -3914,7 +3914,7 @@ vec2 cellularSlice2D(vec2 P) { return cellularSlice2D(P, 1.0); }
 #endif
 `;
 
-/** Program templates used by the WebGL2 helpers (internal). */
+/** @type {Record<string, string>} Program templates used by the WebGL2 helpers (internal). */
 export const programTemplates = {
   "color.glsl": /* glsl */ `// The colour stage, CELLULAR_COLOR(value) for render.frag and snippet.frag: the tone, then a
 // ramp. Before this come tone.glsl, one ramp-*.glsl and #defines of CELLULAR_RAMP (the ramp
