@@ -5,7 +5,8 @@
 //   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
+// farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
 // Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.

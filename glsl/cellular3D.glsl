@@ -5,7 +5,8 @@
 //   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
+// farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
 // Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.

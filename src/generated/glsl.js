@@ -8,7 +8,8 @@ export const cellular2D = /* glsl */ `// webgl-cellular: cellular2D, 2D cellular
 //   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
+// farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
 // Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -204,7 +205,8 @@ export const cellular2DCell = /* glsl */ `// webgl-cellular: cellular2DCell, cel
 //   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
+// farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
 // Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -415,7 +417,8 @@ export const cellular2DEdge = /* glsl */ `// webgl-cellular: cellular2DEdge, the
 //   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
+// farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
 // Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -631,7 +634,8 @@ export const cellular2DGrad = /* glsl */ `// webgl-cellular: cellular2DGrad, cel
 //   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
+// farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
 // Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -1897,7 +1901,8 @@ export const cellular3D = /* glsl */ `// webgl-cellular: cellular3D, 3D cellular
 //   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
+// farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
 // Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -2109,7 +2114,8 @@ export const cellular3DCell = /* glsl */ `// webgl-cellular: cellular3DCell, cel
 //   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
+// farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
 // Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -2345,7 +2351,8 @@ export const cellular3DEdge = /* glsl */ `// webgl-cellular: cellular3DEdge, the
 //   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
+// farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
 // Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -2589,7 +2596,8 @@ export const cellular3DGrad = /* glsl */ `// webgl-cellular: cellular3DGrad, cel
 //   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
+// farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
 // Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -2959,7 +2967,8 @@ export const cellularFbm = /* glsl */ `// webgl-cellular: cellularFbm, a fractal
 //   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
+// farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
 // Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -3063,7 +3072,8 @@ vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
 //   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
+// farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
 // Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -3582,7 +3592,8 @@ export const cellularRidged = /* glsl */ `// webgl-cellular: cellularRidged, a r
 //   vec2 cellular2D(vec2 P, float jitter)   jitter in [0, 1]: 0 is a square grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cell. F1 lies in [0, about 1.3], F2 in [F1, about 1.6].
+// point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
+// farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
 // Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
@@ -3686,7 +3697,8 @@ vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }
 //   vec2 cellular3D(vec3 P, float jitter)   jitter in [0, 1]: 0 is a cubic grid of points
 //
 // Returns vec2(F1, F2): the distances from P to the nearest and second-nearest feature
-// point, one point per unit cube. F1 lies in [0, about 1.5], F2 in [F1, about 1.8].
+// point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
+// farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
 // Accuracy: F1 is exact (no feature point outside the 3x3x3 block can be nearer).
 // F2 can, rarely, miss a point two cells away at jitter near 1.
