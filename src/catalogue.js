@@ -1,0 +1,120 @@
+// The catalogue: one descriptor per GLSL function of the library, holding every fact that
+// the exports, types, CPU reference, WebGL2 helpers, command line, playground, benchmarks and
+// README tables need. Nothing else in the project recovers a fact from a function's name.
+// It holds no GLSL, so reading it costs a bundle nothing but these few lines.
+
+/**
+ * The cells a search visits around P's cell, per axis: offsets `from`..`to`; with
+ * `quadrant`, the block moves down by one on each axis where P lies below its cell's anchor.
+ * @typedef {object} CellularBlock
+ * @property {number} from
+ * @property {number} to
+ * @property {boolean} quadrant
+ */
+
+/**
+ * @typedef {object} CellularFunctionInfo
+ * @property {'noise' | 'configurable' | 'brute force'} role what the function is for: noise
+ *   to draw; the configurable counterpart (period, seed, metric) of a noise function; or
+ *   the wide search that gives a layout's true F1 and F2, for measuring
+ * @property {2 | 3} dimension the dimension of P
+ * @property {'mod289' | 'pcg3d'} hash how a cell is hashed: the permutation polynomial
+ *   mod 289 (the source document's; repeats every 289 cells) or pcg3d of the int32 cell
+ * @property {'centred' | 'shifted' | 'corner' | 'slice'} points where a cell's feature point
+ *   lies: `centred`, within jitter·3/7 (z: 5/12) of the cell centre; `shifted`, the source's
+ *   2×2 layout, offset from the centre by jitter·[1/14, 13/14]; `corner`, the source's 2×2×2
+ *   layout, centred offsets about the cell's lower corner; `slice`, centred in the plane and
+ *   moved off it by the 3D layout's z offset
+ * @property {Readonly<CellularBlock>} block the cells searched for the nearest points
+ * @property {number} defaultJitter the jitter of the overload without one
+ * @property {'vec2' | 'float' | 'cellular2DCellResult' | 'cellular3DCellResult' | 'cellular2DGradResult' | 'cellular3DGradResult'} returns
+ *   the GLSL type of the result, a key of `results`
+ * @property {string | null} configurable the catalogue name of the configurable counterpart
+ */
+
+const BLOCK_3 = Object.freeze({ from: -1, to: 1, quadrant: false });
+const BLOCK_2 = Object.freeze({ from: 0, to: 1, quadrant: false });
+const QUADRANT_2 = Object.freeze({ from: 0, to: 1, quadrant: true });
+/** The brute force's block: enough for F1 and F2 of every layout at every jitter (see glsl/cellular2DBruteForce.glsl). */
+export const BRUTE_FORCE_BLOCK = Object.freeze({ from: -2, to: 2, quadrant: false });
+
+// The largest jitters at which the quadrant-picked 2×2 (2×2×2) searches still find the true F1.
+const EXACT_2X2 = 7 / 12;
+const EXACT_2X2X2 = 42 / 107;
+
+/**
+ * @param {Partial<CellularFunctionInfo> & Pick<CellularFunctionInfo, 'dimension' | 'points' | 'block' | 'defaultJitter'>} facts
+ * @returns {Readonly<CellularFunctionInfo>}
+ */
+const entry = (facts) => Object.freeze({ role: 'noise', hash: 'mod289', returns: 'vec2', configurable: null, ...facts });
+
+/**
+ * Every GLSL function of the library (the fractal sums, which take any function, are in
+ * `fractals`). Called as pure, so a bundle that never reads the table drops it.
+ */
+export const catalogue = /* @__PURE__ */ Object.freeze({
+  // The source document's four.
+  cellular2D: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic2D' }),
+  cellular2x2: entry({ dimension: 2, points: 'shifted', block: BLOCK_2, defaultJitter: 0.8 }),
+  cellular3D: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic3D' }),
+  cellular2x2x2: entry({ dimension: 3, points: 'corner', block: BLOCK_2, defaultJitter: 0.8 }),
+  // Cell identity, edge distance and gradients over cellular2D's and cellular3D's points.
+  cellular2DCell: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular2DCellResult' }),
+  cellular3DCell: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular3DCellResult' }),
+  cellular2DEdge: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'float' }),
+  cellular3DEdge: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'float' }),
+  cellular2DGrad: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular2DGradResult' }),
+  cellular3DGrad: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular3DGradResult' }),
+  // 2×2 (2×2×2) searches picked by P's quadrant (octant), exact in F1 up to their default jitter.
+  cellular2x2Exact: entry({ dimension: 2, points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2 }),
+  cellular2x2x2Exact: entry({ dimension: 3, points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2X2 }),
+  // The integer-hash family (WebGL2 only): pcg3d of the int32 cell, no 289-cell repeat.
+  cellular2DInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
+  cellular2x2Int: entry({ dimension: 2, hash: 'pcg3d', points: 'shifted', block: BLOCK_2, defaultJitter: 0.8 }),
+  cellular3DInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
+  cellular2x2x2Int: entry({ dimension: 3, hash: 'pcg3d', points: 'corner', block: BLOCK_2, defaultJitter: 0.8 }),
+  cellular2x2ExactInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2 }),
+  cellular2x2x2ExactInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2X2 }),
+  // A 2D search whose points sit off the plane, to look like a slice of 3D noise.
+  cellularSlice2D: entry({ dimension: 2, points: 'slice', block: BLOCK_3, defaultJitter: 1 }),
+  // Configurable counterparts: period and seed as arguments, the metric as a macro.
+  cellularPeriodic2D: entry({ role: 'configurable', dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
+  cellularPeriodic3D: entry({ role: 'configurable', dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
+  // Brute force over cellular2D's and cellular3D's points, for measuring.
+  cellular2DBruteForce: entry({ role: 'brute force', dimension: 2, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
+  cellular3DBruteForce: entry({ role: 'brute force', dimension: 3, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
+});
+
+/** @typedef {keyof typeof catalogue} CellularFunction */
+
+/** Fractal sums over any function and output: each a GLSL function of vec2 or vec3 P. */
+export const fractals = /* @__PURE__ */ Object.freeze({
+  fbm: Object.freeze({ name: 'cellularFbm' }),
+  ridged: Object.freeze({ name: 'cellularRidged' }),
+});
+
+/** @typedef {keyof typeof fractals} CellularFractal */
+
+/** The metrics of the configurable functions: the value CELLULAR_METRIC is defined to. */
+export const metrics = Object.freeze({
+  euclidean: 'CELLULAR_EUCLIDEAN',
+  manhattan: 'CELLULAR_MANHATTAN',
+  chebyshev: 'CELLULAR_CHEBYSHEV',
+});
+
+/** @typedef {keyof typeof metrics} CellularMetric */
+
+/**
+ * The name of every GLSL snippet the library ships: each catalogue function and each fractal sum.
+ * @type {readonly string[]}
+ */
+export const snippetNames = /* @__PURE__ */ Object.freeze([...Object.keys(catalogue), ...Object.values(fractals).map((f) => f.name)]);
+
+/** Whether a function hashes integer cells, so also takes P as an int cell and a fraction (WebGL2 only). */
+export const takesCells = (/** @type {CellularFunction} */ name) => catalogue[name].hash === 'pcg3d';
+
+/** The number of feature points a function's block holds: what its search costs. */
+export const pointCount = (/** @type {CellularFunction} */ name) => {
+  const { block, dimension } = catalogue[name];
+  return (block.to - block.from + 1) ** dimension;
+};

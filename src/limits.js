@@ -1,0 +1,27 @@
+// The ranges and defaults every entry point checks against: the CPU reference, the WebGL2
+// helpers, the command line and the playground all read them from here.
+
+/** The closed range [min, max] a number must lie in. */
+const range = (min, max) => Object.freeze({ min, max });
+
+/** What each number the functions and helpers take may be. */
+export const limits = Object.freeze({
+  /** Feature-point jitter, as a fraction of the furthest a layout moves a point. */
+  jitter: range(0, 1),
+  /** Tiling period per axis, in cells; 289 is the mod-289 hash's own repeat (untiled). */
+  period: range(1, 289),
+  /** The hash is linear modulo 17, so it holds 17 mutually uncorrelated seeds. */
+  seed: range(0, 16),
+  /** Octaves of a fractal sum; CELLULAR_FRACTAL_MAX_OCTAVES in glsl/cellular-fractal.glsl. */
+  octaves: range(1, 12),
+});
+
+/** The value of each optional parameter when left out (jitter's is per function: the catalogue's). */
+export const defaults = Object.freeze({
+  period: limits.period.max,
+  seed: 0,
+  metric: 'euclidean',
+  octaves: 4,
+  lacunarity: 2,
+  gain: 0.5,
+});
