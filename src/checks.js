@@ -54,6 +54,21 @@ export function checkNumber(value, what, min = -Infinity, max = Infinity) {
 }
 
 /**
+ * Throws unless `point` is an array (or typed array) of `dimension` finite numbers.
+ * @param {unknown} point
+ * @param {2 | 3} dimension
+ * @param {string} what
+ */
+export function checkPoint(point, dimension, what) {
+  const shape = dimension === 2 ? '[x, y]' : '[x, y, z]';
+  if (!Array.isArray(point) && !(ArrayBuffer.isView(point) && 'length' in point)) {
+    throw new CellularError(`${what} must be an array ${shape} of ${dimension} finite numbers, got ${describe(point)}`);
+  }
+  if (point.length !== dimension) throw new CellularError(`${what} must have ${dimension} coordinates ${shape}, got ${point.length}: ${describe(Array.from(point))}`);
+  for (let axis = 0; axis < dimension; axis++) checkNumber(point[axis], `${what}[${axis}]`);
+}
+
+/**
  * Throws unless `value` is a finite number above zero.
  * @param {unknown} value
  * @param {string} what

@@ -1,17 +1,24 @@
-// What lets the brute-force searches skip cells without changing a bit of their answer.
+// What lets the searches skip cells without changing a bit of their answer.
 //
 // Cell offsets nearest first, so F2 is small early. The F1 and F2 values of a search
-// do not depend on the order it visits cells in, only on which cells it visits.
+// do not depend on the order it visits cells in, only on which cells it visits (which cells
+// win a tie is settled by the GLSL's order separately, see search.js).
+import { EUCLIDEAN, CHEBYSHEV } from './metric.js';
+
 export const CENTRE_OUT = [0, -1, 1, -2, 2];
 
 // Every layout keeps its feature point within jitter of the cell's anchor on each axis
 // (offsets are at most 13/14 in units of jitter), so along an axis on which P is c from the
 // anchor, the point is at least |c| - jitter away.
-/** A lower bound on the squared distance along one axis to a point of the cell. */
-export const axisGap = (c, jitter) => {
+/** A lower bound, in the metric's compared units, on the distance along one axis to a point of the cell. */
+export function axisGap(c, jitter, metric) {
   const gap = Math.abs(c) - jitter;
-  return gap > 0 ? gap * gap : 0;
-};
+  if (gap <= 0) return 0;
+  return metric === EUCLIDEAN ? gap * gap : gap;
+}
+
+/** The bound over two axes from each axis's: squared and absolute gaps add, Chebyshev takes the larger. */
+export const joinGaps = (a, b, metric) => (metric === CHEBYSHEV ? Math.max(a, b) : a + b);
 
 // A cell whose bound exceeds F2 by this factor is farther than F2 even after the float32
 // rounding of its distance (a few parts in 10^7), so skipping it leaves F1 and F2 as they are.

@@ -12,11 +12,11 @@ function featurePoint(p, pi, c, h, jitter) {
 /** The cell function of either dimension: p is [x, y] or [x, y, z]. */
 export function cellularCell(p, jitter) {
   jitter = f32(jitter);
-  const { dist, nearest, second, pi } = nearestCells(p, jitter);
+  const { F, nearest, second, pi } = nearestCells(p, jitter);
   const h1 = cellHash(pi, nearest);
   const h2 = cellHash(pi, second);
   return {
-    F: dist.map((d) => f32(Math.sqrt(d))),
+    F,
     nearest: featurePoint(p, pi, nearest, h1, jitter),
     second: featurePoint(p, pi, second, h2, jitter),
     value: [f32(permute(h1) * K_289), f32(permute(h2) * K_289)],

@@ -38,8 +38,8 @@ const RING = { 2: shell(2, 3, 3), 3: shell(3, 3, 3) };
  */
 export function edgeSearch(p, jitter, ring = 'when needed') {
   jitter = f32(jitter);
-  const { dist, nearest, pi, pf } = nearestCells(p, jitter);
-  const F1 = f32(Math.sqrt(dist[0]));
+  const { F, nearest, pi, pf } = nearestCells(p, jitter);
+  const F1 = F[0];
   const a = cellDelta(pi, pf, nearest, jitter);
   let edge = 100;
   for (const c of BLOCK[p.length]) {

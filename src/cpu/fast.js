@@ -6,7 +6,10 @@
 // double precision, so far from the origin they give the noise the float32 functions
 // would give at the nearest float32 point, only without its rounding.
 import { permute } from './float32.js';
-import { centredOffset2D, shiftedOffset2D, offset3D } from './feature-points.js';
+import { familyOf, TABLE_ORIGIN } from './families.js';
+import { readPoint } from './point.js';
+import { checkJitter } from './entry-points.js';
+import { catalogue } from '../catalogue.js';
 
 /**
  * The largest |F − F_reference| of the fast functions on float32 inputs, for F1 and F2
@@ -25,20 +28,15 @@ const PERMUTE = Int32Array.from({ length: 288 + 288 + 1 - PERMUTE_FROM + 1 }, (_
 
 const mod289 = (cell) => ((cell % 289) + 289) % 289;
 
-/** Lane `lane` of the feature-point offsets of every hash 0..288, from the reference's formulas. */
-function offsetTable(offsetOf, lane) {
-  const out = new Float64Array(3);
-  return Float64Array.from({ length: 289 }, (_, h) => {
-    offsetOf(h, out);
-    return out[lane];
-  });
-}
-
-const CENTRED_X = offsetTable(centredOffset2D, 0);
-const CENTRED_Y = offsetTable(centredOffset2D, 1);
-const SHIFTED_X = offsetTable(shiftedOffset2D, 0);
-const SHIFTED_Y = offsetTable(shiftedOffset2D, 1);
-const OFFSET_Z = offsetTable(offset3D, 2);
+// The families' offset tables, hash 0..288 at index 0 (this search's modulo gives no others).
+const lane = (table) => table.subarray(TABLE_ORIGIN, TABLE_ORIGIN + 289);
+const CENTRED = familyOf('cellular2D');
+const SHIFTED = familyOf('cellular2x2');
+const CENTRED_X = lane(CENTRED.offsetX);
+const CENTRED_Y = lane(CENTRED.offsetY);
+const SHIFTED_X = lane(SHIFTED.offsetX);
+const SHIFTED_Y = lane(SHIFTED.offsetY);
+const OFFSET_Z = lane(CENTRED.offsetZ);
 
 // The searches of src/cpu/search.js, in doubles, with the tables in place of the formulas.
 function search2D(x, y, jitter, offsetX, offsetY, from, to) {
@@ -127,48 +125,71 @@ function search3D(x, y, z, jitter, anchor, orders) {
   return [Math.sqrt(f1), Math.sqrt(f2)];
 }
 
+// The float32 reference's families, by the catalogue name whose points each fast function finds.
+if (familyOf('cellular3D') !== CENTRED || familyOf('cellular2x2x2').offsetX !== CENTRED.offsetX) {
+  throw new Error('fast.js assumes the 3D families share cellular2D\'s x, y offsets');
+}
+const ANCHOR_3D = { cellular3D: familyOf('cellular3D').anchor, cellular2x2x2: familyOf('cellular2x2x2').anchor };
+
+const point = new Float64Array(6);
+
+/** Checks the arguments of the fast twin of `name` and returns P's coordinates, unrounded. */
+function read(name, p, jitter) {
+  readPoint(p, catalogue[name].dimension, false, `fast ${name}`, point);
+  checkJitter(jitter, `fast ${name}`);
+  return p;
+}
+
 /**
  * cellular2D in float64: F1 and F2 over a 3x3 cell search, within FAST_AGREEMENT of cellular2D.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
+ * @param {[number, number]} p [x, y]
+ * @param {number} [jitter] in limits.jitter; cellular2D's catalogue defaultJitter if left out
  * @returns {[number, number]} [F1, F2]
  */
-export function fastCellular2D(x, y, jitter = 1) {
-  return search2D(x, y, jitter, CENTRED_X, CENTRED_Y, -1, 1);
+export function fastCellular2D(p, jitter = catalogue.cellular2D.defaultJitter) {
+  const [x, y] = read('cellular2D', p, jitter);
+  const { from, to } = catalogue.cellular2D.block;
+  return search2D(x, y, jitter, CENTRED_X, CENTRED_Y, from, to);
 }
 
 /**
  * cellular2x2 in float64: F1 and F2 over a 2x2 cell search, within FAST_AGREEMENT of cellular2x2.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=0.8] in [0, 1]
+ * @param {[number, number]} p [x, y]
+ * @param {number} [jitter] in limits.jitter; cellular2x2's catalogue defaultJitter if left out
  * @returns {[number, number]} [F1, F2]
  */
-export function fastCellular2x2(x, y, jitter = 0.8) {
-  return search2D(x, y, jitter, SHIFTED_X, SHIFTED_Y, 0, 1);
+export function fastCellular2x2(p, jitter = catalogue.cellular2x2.defaultJitter) {
+  const [x, y] = read('cellular2x2', p, jitter);
+  const { from, to } = catalogue.cellular2x2.block;
+  return search2D(x, y, jitter, SHIFTED_X, SHIFTED_Y, from, to);
 }
 
 /**
  * cellular3D in float64: F1 and F2 over a 3x3x3 cell search, within FAST_AGREEMENT of cellular3D.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1] in [0, 1]
+ * @param {[number, number, number]} p [x, y, z]
+ * @param {number} [jitter] in limits.jitter; cellular3D's catalogue defaultJitter if left out
  * @returns {[number, number]} [F1, F2]
  */
-export function fastCellular3D(x, y, z, jitter = 1) {
-  return search3D(x, y, z, jitter, 0.5, THREE);
+export function fastCellular3D(p, jitter = catalogue.cellular3D.defaultJitter) {
+  const [x, y, z] = read('cellular3D', p, jitter);
+  return search3D(x, y, z, jitter, ANCHOR_3D.cellular3D, THREE);
 }
 
 /**
  * cellular2x2x2 in float64: F1 and F2 over a 2x2x2 cell search, within FAST_AGREEMENT of cellular2x2x2.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=0.8] in [0, 1]
+ * @param {[number, number, number]} p [x, y, z]
+ * @param {number} [jitter] in limits.jitter; cellular2x2x2's catalogue defaultJitter if left out
  * @returns {[number, number]} [F1, F2]
  */
-export function fastCellular2x2x2(x, y, z, jitter = 0.8) {
-  return search3D(x, y, z, jitter, 0, TWO);
+export function fastCellular2x2x2(p, jitter = catalogue.cellular2x2x2.defaultJitter) {
+  const [x, y, z] = read('cellular2x2x2', p, jitter);
+  return search3D(x, y, z, jitter, ANCHOR_3D.cellular2x2x2, TWO);
 }
+
+/** The fast float64 twin of each catalogue function that has one, by the catalogue name. */
+export const fastFunctions = Object.freeze({
+  cellular2D: fastCellular2D,
+  cellular2x2: fastCellular2x2,
+  cellular3D: fastCellular3D,
+  cellular2x2x2: fastCellular2x2x2,
+});

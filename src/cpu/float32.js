@@ -16,3 +16,5 @@ export const fract = (x) => f32(x - Math.floor(x));
 export const mod289 = (x) => f32(x - f32(Math.floor(f32(x * K_289)) * 289));
 export const mod7 = (x) => f32(x - f32(Math.floor(f32(x * K)) * 7));
 export const permute = (x) => mod289(f32(f32(f32(34 * x) + 10) * x));
+export const SIX_SEVENTHS = f32(6 / 7);
+export const FIVE_SIXTHS = f32(5 / 6);

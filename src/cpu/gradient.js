@@ -8,8 +8,7 @@ const gradient = (delta, F) => delta.map((v) => (F > 0 ? f32(v / F) : 0));
 /** The gradient function of either dimension: p is [x, y] or [x, y, z]. */
 export function cellularGrad(p, jitter) {
   jitter = f32(jitter);
-  const { dist, nearest, second, pi, pf } = nearestCells(p, jitter);
-  const F = dist.map((d) => f32(Math.sqrt(d)));
+  const { F, nearest, second, pi, pf } = nearestCells(p, jitter);
   return {
     F,
     gradF1: gradient(cellDelta(pi, pf, nearest, jitter), F[0]),

@@ -1,178 +1,22 @@
-// webgl-cellular/cpu: the cellular functions on the CPU, with float32 semantics, and
-// an exact brute-force search over the same feature points. Works in Node and browsers.
-import { search2D, search3D } from './search.js';
-import { centredOffset2D, shiftedOffset2D } from './feature-points.js';
-import { periodicSearch2D, periodicSearch3D } from './periodic.js';
-import { sliceSearch2D } from './slice.js';
+// webgl-cellular/cpu: every function of the catalogue on the CPU, with float32 semantics,
+// by the same name; the brute force that gives the true F1 and F2 of any of them; a float64
+// fast path; fractal sums; and the output mappings. Works in Node and browsers. Each
+// function is a thin wrapper made from its catalogue descriptor (entry-points.js).
+import { distanceFunction, richFunction } from './entry-points.js';
 import { fractal } from './fractal.js';
-import { cellularCell } from './cell.js';
-import { cellularEdge } from './edge.js';
-import { cellularGrad } from './gradient.js';
 
-/**
- * cellular2D on the CPU: F1 and F2 over a 3x3 cell search, as the GLSL computes them.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
- * @returns {[number, number]} [F1, F2], float32 values
- */
-export function cellular2D(x, y, jitter = 1) {
-  return search2D(x, y, jitter, centredOffset2D, -1, 1);
-}
-
-/**
- * cellular2x2 on the CPU: F1 and F2 over a 2x2 cell search (F2 approximate).
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=0.8] in [0, 1]
- * @returns {[number, number]} [F1, F2], float32 values
- */
-export function cellular2x2(x, y, jitter = 0.8) {
-  return search2D(x, y, jitter, shiftedOffset2D, 0, 1);
-}
-
-/**
- * cellular3D on the CPU: F1 and F2 over a 3x3x3 cell search.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1] in [0, 1]
- * @returns {[number, number]} [F1, F2], float32 values
- */
-export function cellular3D(x, y, z, jitter = 1) {
-  return search3D(x, y, z, jitter, 0.5, -1, 1);
-}
-
-/**
- * cellular2x2x2 on the CPU: F1 and F2 over a 2x2x2 cell search (F2 approximate).
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=0.8] in [0, 1]
- * @returns {[number, number]} [F1, F2], float32 values
- */
-export function cellular2x2x2(x, y, z, jitter = 0.8) {
-  return search3D(x, y, z, jitter, 0, 0, 1);
-}
-
-/**
- * cellular2x2Exact on the CPU: cellular2D's feature points over the 2x2 block picked by
- * P's quadrant; F1 is exact for jitter <= 7/12.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=7/12] in [0, 1]
- * @returns {[number, number]} [F1, F2], float32 values
- */
-export function cellular2x2Exact(x, y, jitter = 7 / 12) {
-  return search2D(x, y, jitter, centredOffset2D, 0, 1, true);
-}
-
-/**
- * cellular2x2x2Exact on the CPU: cellular3D's feature points over the 2x2x2 block picked
- * by P's octant; F1 is exact for jitter <= 42/107.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=42/107] in [0, 1]
- * @returns {[number, number]} [F1, F2], float32 values
- */
-export function cellular2x2x2Exact(x, y, z, jitter = 42 / 107) {
-  return search3D(x, y, z, jitter, 0.5, 0, 1, true);
-}
-
-// The cell and gradient functions search cellular2D's and cellular3D's feature points.
-const LAYOUTS_2D = {
-  cellular2D: centredOffset2D,
-  cellular2x2: shiftedOffset2D,
-  cellular2x2Exact: centredOffset2D,
-  cellular2DCell: centredOffset2D,
-  cellular2DGrad: centredOffset2D,
-};
-const ANCHORS_3D = { cellular3D: 0.5, cellular2x2x2: 0, cellular2x2x2Exact: 0.5, cellular3DCell: 0.5, cellular3DGrad: 0.5 };
-
-function unknownLayout(layout, allowed) {
-  return new Error(`webgl-cellular: unknown layout ${JSON.stringify(layout)}; use one of ${Object.keys(allowed).join(', ')}`);
-}
-
-/**
- * The true F1 and F2 of a 2D function's feature points: a brute-force search of the 5x5
- * cells around P, with the same float32 distances as the fast search.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular2D' | 'cellular2x2' | 'cellular2x2Exact' | 'cellular2DCell' | 'cellular2DGrad' | 'cellularSlice2D'} [layout='cellular2D']
- *   whose feature points to use
- * @returns {[number, number]} [F1, F2]
- */
-export function exactCellular2D(x, y, jitter = 1, layout = 'cellular2D') {
-  // cellularSlice2D's points also sit off the plane: its own distances, over the same cells.
-  if (layout === 'cellularSlice2D') return sliceSearch2D(x, y, jitter, -2, 2);
-  if (!Object.hasOwn(LAYOUTS_2D, layout)) throw unknownLayout(layout, { ...LAYOUTS_2D, cellularSlice2D: sliceSearch2D });
-  return search2D(x, y, jitter, LAYOUTS_2D[layout], -2, 2);
-}
-
-/**
- * The true F1 and F2 of a 3D function's feature points: a brute-force search of the
- * 5x5x5 cells around P, with the same float32 distances as the fast search.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1] in [0, 1]
- * @param {'cellular3D' | 'cellular2x2x2' | 'cellular2x2x2Exact' | 'cellular3DCell' | 'cellular3DGrad'} [layout='cellular3D']
- *   whose feature points to use
- * @returns {[number, number]} [F1, F2]
- */
-export function exactCellular3D(x, y, z, jitter = 1, layout = 'cellular3D') {
-  if (!Object.hasOwn(ANCHORS_3D, layout)) throw unknownLayout(layout, ANCHORS_3D);
-  return search3D(x, y, z, jitter, ANCHORS_3D[layout], -2, 2);
-}
+/** @typedef {[number, number]} Point2 P as [x, y] */
+/** @typedef {[number, number, number]} Point3 P as [x, y, z] */
+/** @typedef {{ cell: [number, number], fraction: [number, number] }} CellPoint2 P as an int32 cell and a fraction: P = cell + fraction */
+/** @typedef {{ cell: [number, number, number], fraction: [number, number, number] }} CellPoint3 */
+/** @typedef {import('../catalogue.js').CellularMetric} CellularMetric */
 
 /**
  * @typedef {object} PeriodicOptions
- * @property {number[]} [period] integers in [1, 289], one per axis; 289 (untiled) by default
- * @property {number} [seed=0] an integer in [0, 16]: which of 17 uncorrelated patterns
- * @property {'euclidean' | 'manhattan' | 'chebyshev'} [metric='euclidean']
+ * @property {number[]} [period] integers in limits.period, one per axis; untiled (limits.period.max) by default
+ * @property {number} [seed] an integer in limits.seed: which of 17 uncorrelated patterns; defaults.seed by default
+ * @property {CellularMetric} [metric] defaults.metric by default
  */
-
-function checkPeriodic({ period, seed }, axes) {
-  if (period !== undefined && !(Array.isArray(period) && period.length === axes && period.every((p) => Number.isInteger(p) && p >= 1 && p <= 289))) {
-    throw new Error(`webgl-cellular: period must be ${axes} integers in [1, 289], got ${JSON.stringify(period)}`);
-  }
-  if (seed !== undefined && !(Number.isInteger(seed) && seed >= 0 && seed <= 16)) {
-    throw new Error(`webgl-cellular: seed must be an integer in [0, 16], got ${JSON.stringify(seed)}`);
-  }
-}
-
-/**
- * cellularPeriodic2D on the CPU: cellular2D's 3x3 search, tiling with `period`, under a seed
- * and a metric, as the GLSL computes it.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
- * @param {PeriodicOptions} [options]
- * @returns {[number, number]} [F1, F2] under the metric, float32 values
- */
-export function cellularPeriodic2D(x, y, jitter = 1, options = {}) {
-  checkPeriodic(options, 2);
-  return periodicSearch2D(x, y, jitter, options, -1, 1);
-}
-
-/**
- * The true F1 and F2 of cellularPeriodic2D's feature points under its metric (5x5 cells).
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1]
- * @param {PeriodicOptions} [options]
- * @returns {[number, number]}
- */
-export function exactCellularPeriodic2D(x, y, jitter = 1, options = {}) {
-  checkPeriodic(options, 2);
-  return periodicSearch2D(x, y, jitter, options, -2, 2);
-}
-
-/**
- * cellularPeriodic3D on the CPU: cellular3D's 3x3x3 search, tiling with `period`, under a
- * seed and a metric, as the GLSL computes it.
 
 /**
  * @typedef {object} CellularCellResult
@@ -190,133 +34,166 @@ export function exactCellularPeriodic2D(x, y, jitter = 1, options = {}) {
  */
 
 /**
- * cellular2DCell on the CPU: cellular2D with the nearest two feature points and their cells' values.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
- * @returns {CellularCellResult}
+ * @callback Distances2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
  */
-export const cellular2DCell = (x, y, jitter = 1) => cellularCell([x, y], jitter);
-
 /**
- * cellular3DCell on the CPU: cellular3D with the nearest two feature points and their cells' values.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1] in [0, 1]
+ * @callback Distances3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+/**
+ * @callback IntegerDistances2D
+ * @param {Point2 | CellPoint2} point [x, y] (|x|, |y| < 2^31), or an int32 cell and a fraction
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+/**
+ * @callback IntegerDistances3D
+ * @param {Point3 | CellPoint3} point [x, y, z] (each below 2^31 in size), or an int32 cell and a fraction
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+/**
+ * @callback Periodic2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
  * @param {PeriodicOptions} [options]
  * @returns {[number, number]} [F1, F2] under the metric, float32 values
  */
-export function cellularPeriodic3D(x, y, z, jitter = 1, options = {}) {
-  checkPeriodic(options, 3);
-  return periodicSearch3D(x, y, z, jitter, options, -1, 1);
-}
-
 /**
- * The true F1 and F2 of cellularPeriodic3D's feature points under its metric (5x5x5 cubes).
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1]
+ * @callback Periodic3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
  * @param {PeriodicOptions} [options]
- * @returns {[number, number]}
+ * @returns {[number, number]} [F1, F2] under the metric, float32 values
  */
-export function exactCellularPeriodic3D(x, y, z, jitter = 1, options = {}) {
-  checkPeriodic(options, 3);
-  return periodicSearch3D(x, y, z, jitter, options, -2, 2);
-}
-
 /**
- * cellularSlice2D on the CPU: cellular2D's points, each displaced in z, 3D distances.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
- * @returns {[number, number]} [F1, F2], float32 values
+ * @callback Cell2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularCellResult}
  */
-export function cellularSlice2D(x, y, jitter = 1) {
-  return sliceSearch2D(x, y, jitter, -1, 1);
-}
+/**
+ * @callback Cell3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularCellResult}
+ */
+/**
+ * @callback Edge2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {number} the distance from P to the border of its Voronoi cell
+ */
+/**
+ * @callback Edge3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {number} the distance from P to the border of its Voronoi cell
+ */
+/**
+ * @callback Grad2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularGradResult}
+ */
+/**
+ * @callback Grad3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularGradResult}
+ */
+
+// The source document's four.
+/** cellular2D on the CPU: F1 and F2 over a 3x3 cell search, as the GLSL computes them. @type {Distances2D} */
+export const cellular2D = distanceFunction('cellular2D');
+/** cellular2x2 on the CPU: F1 and F2 over a 2x2 cell search (F2 approximate). @type {Distances2D} */
+export const cellular2x2 = distanceFunction('cellular2x2');
+/** cellular3D on the CPU: F1 and F2 over a 3x3x3 cell search. @type {Distances3D} */
+export const cellular3D = distanceFunction('cellular3D');
+/** cellular2x2x2 on the CPU: F1 and F2 over a 2x2x2 cell search (F2 approximate). @type {Distances3D} */
+export const cellular2x2x2 = distanceFunction('cellular2x2x2');
+
+// Cell identity, edge distance and gradients over cellular2D's and cellular3D's points.
+/** cellular2DCell on the CPU: cellular2D with the nearest two feature points and their cells' values. @type {Cell2D} */
+export const cellular2DCell = richFunction('cellular2DCell');
+/** cellular3DCell on the CPU: cellular3D with the nearest two feature points and their cells' values. @type {Cell3D} */
+export const cellular3DCell = richFunction('cellular3DCell');
+/** cellular2DEdge on the CPU: the distance from P to the border of its Voronoi cell. @type {Edge2D} */
+export const cellular2DEdge = richFunction('cellular2DEdge');
+/** cellular3DEdge on the CPU: the distance from P to the border of its Voronoi cell. @type {Edge3D} */
+export const cellular3DEdge = richFunction('cellular3DEdge');
+/** cellular2DGrad on the CPU: cellular2D with the analytic gradients of F1 and F2. @type {Grad2D} */
+export const cellular2DGrad = richFunction('cellular2DGrad');
+/** cellular3DGrad on the CPU: cellular3D with the analytic gradients of F1 and F2. @type {Grad3D} */
+export const cellular3DGrad = richFunction('cellular3DGrad');
+
+// The 2×2 (2×2×2) searches picked by P's quadrant (octant), F1 exact up to their default jitter.
+/** cellular2x2Exact on the CPU: cellular2D's points over the 2x2 block picked by P's quadrant. @type {Distances2D} */
+export const cellular2x2Exact = distanceFunction('cellular2x2Exact');
+/** cellular2x2x2Exact on the CPU: cellular3D's points over the 2x2x2 block picked by P's octant. @type {Distances3D} */
+export const cellular2x2x2Exact = distanceFunction('cellular2x2x2Exact');
+
+// The integer-hash family: pcg3d of the int32 cell, exact far from the origin.
+/** cellular2DInt on the CPU: 3x3 search, pcg3d hash. @type {IntegerDistances2D} */
+export const cellular2DInt = distanceFunction('cellular2DInt');
+/** cellular2x2Int on the CPU: 2x2 search, pcg3d hash. @type {IntegerDistances2D} */
+export const cellular2x2Int = distanceFunction('cellular2x2Int');
+/** cellular3DInt on the CPU: 3x3x3 search, pcg3d hash. @type {IntegerDistances3D} */
+export const cellular3DInt = distanceFunction('cellular3DInt');
+/** cellular2x2x2Int on the CPU: 2x2x2 search, pcg3d hash. @type {IntegerDistances3D} */
+export const cellular2x2x2Int = distanceFunction('cellular2x2x2Int');
+/** cellular2x2ExactInt on the CPU: cellular2x2Exact's search over pcg3d points. @type {IntegerDistances2D} */
+export const cellular2x2ExactInt = distanceFunction('cellular2x2ExactInt');
+/** cellular2x2x2ExactInt on the CPU: cellular2x2x2Exact's search over pcg3d points. @type {IntegerDistances3D} */
+export const cellular2x2x2ExactInt = distanceFunction('cellular2x2x2ExactInt');
+
+/** cellularSlice2D on the CPU: cellular2D's points, each displaced in z, 3D distances. @type {Distances2D} */
+export const cellularSlice2D = distanceFunction('cellularSlice2D');
+
+/** cellularPeriodic2D on the CPU: cellular2D's search, tiling with a period, under a seed and a metric. @type {Periodic2D} */
+export const cellularPeriodic2D = distanceFunction('cellularPeriodic2D');
+/** cellularPeriodic3D on the CPU: cellular3D's search, tiling with a period, under a seed and a metric. @type {Periodic3D} */
+export const cellularPeriodic3D = distanceFunction('cellularPeriodic3D');
+
+/** cellular2DBruteForce on the CPU: the true F1 and F2 of cellular2D's points (5x5 cells). @type {Distances2D} */
+export const cellular2DBruteForce = distanceFunction('cellular2DBruteForce');
+/** cellular3DBruteForce on the CPU: the true F1 and F2 of cellular3D's points (5x5x5 cells). @type {Distances3D} */
+export const cellular3DBruteForce = distanceFunction('cellular3DBruteForce');
 
 /**
  * @typedef {object} FractalOptions
- * @property {number} [octaves=4] an integer in [1, 12]
- * @property {number} [lacunarity=2] frequency factor between octaves
- * @property {number} [gain=0.5] weight factor between octaves
+ * @property {number} [octaves] an integer in limits.octaves; defaults.octaves if left out
+ * @property {number} [lacunarity] frequency factor between octaves; defaults.lacunarity if left out
+ * @property {number} [gain] weight factor between octaves; defaults.gain if left out
  */
 
 /**
  * cellularFbm on the CPU: the weighted mean of `basis` at point × lacunarity^k, weights gain^k.
- * @param {(...coordinates: number[]) => number} basis e.g. (x, y) => cellular2D(x, y, 1)[0]
- * @param {number[]} point [x, y] or [x, y, z]
+ * @param {(point: number[]) => number} basis e.g. (p) => cellular2D(p)[0]
+ * @param {Point2 | Point3} point
  * @param {FractalOptions} [options]
  * @returns {number} in the basis's range
  */
 export function cellularFbm(basis, point, options = {}) {
-  return fractal(basis, point, options, false);
+  return fractal(basis, point, options, false, 'cellularFbm');
 }
 
 /**
  * cellularRidged on the CPU: as cellularFbm, each octave folded into (1 - clamp(v, 0, 1))².
- * @param {(...coordinates: number[]) => number} basis
- * @param {number[]} point [x, y] or [x, y, z]
+ * @param {(point: number[]) => number} basis
+ * @param {Point2 | Point3} point
  * @param {FractalOptions} [options]
  * @returns {number} in [0, 1]
  */
 export function cellularRidged(basis, point, options = {}) {
-  return fractal(basis, point, options, true);
+  return fractal(basis, point, options, true, 'cellularRidged');
 }
 
-/**
- * cellular3DCell on the CPU: cellular3D with the nearest two feature points and their cells' values.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1] in [0, 1]
- * @returns {CellularCellResult}
- */
-export const cellular3DCell = (x, y, z, jitter = 1) => cellularCell([x, y, z], jitter);
-
-/**
- * cellular2DEdge on the CPU: the distance from P to the border of its Voronoi cell.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
- * @returns {number}
- */
-export const cellular2DEdge = (x, y, jitter = 1) => cellularEdge([x, y], jitter);
-
-/**
- * cellular3DEdge on the CPU: the distance from P to the border of its Voronoi cell.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1] in [0, 1]
- * @returns {number}
- */
-export const cellular3DEdge = (x, y, z, jitter = 1) => cellularEdge([x, y, z], jitter);
-
-/**
- * cellular2DGrad on the CPU: cellular2D with the analytic gradients of F1 and F2.
- * @param {number} x
- * @param {number} y
- * @param {number} [jitter=1] in [0, 1]
- * @returns {CellularGradResult}
- */
-export const cellular2DGrad = (x, y, jitter = 1) => cellularGrad([x, y], jitter);
-
-/**
- * cellular3DGrad on the CPU: cellular3D with the analytic gradients of F1 and F2.
- * @param {number} x
- * @param {number} y
- * @param {number} z
- * @param {number} [jitter=1] in [0, 1]
- * @returns {CellularGradResult}
- */
-export const cellular3DGrad = (x, y, z, jitter = 1) => cellularGrad([x, y, z], jitter);
-
-// The integer-hash family: cellular2DInt, cellular2DIntCell, exactCellular2DInt and kin.
-export * from './integer-hash.js';
-
-export { fastCellular2D, fastCellular2x2, fastCellular3D, fastCellular2x2x2, FAST_AGREEMENT } from './fast.js';
-
-export { outputs } from './outputs.js';
+export { bruteForce } from './entry-points.js';
+export { fastCellular2D, fastCellular2x2, fastCellular3D, fastCellular2x2x2, fastFunctions, FAST_AGREEMENT } from './fast.js';
+export { outputValue } from './outputs.js';

@@ -1,16 +1,21 @@
 // Which cells of cellular2D's 3x3 (cellular3D's 3x3x3) block hold the nearest and
 // second-nearest feature points, and the vector from a given cell's point to P: the CPU side
-// of glsl/cellular-nearest2D.glsl and cellular-nearest3D.glsl. The deltas round exactly as
-// search.js does, so the F1 and F2 found here are cellular2D's and cellular3D's, bit for bit.
+// of glsl/cellular-nearest2D.glsl and cellular-nearest3D.glsl. The winners come from the one
+// cell search (search.js), with the GLSL's tie rule; the deltas round exactly as it does.
 import { f32, fract, mod289, permute } from './float32.js';
-import { centredOffset2D, offset3D } from './feature-points.js';
+import { familyOf, TABLE_ORIGIN } from './families.js';
+import { search2D, search3D } from './search.js';
+import { EUCLIDEAN } from './metric.js';
+import { catalogue } from '../catalogue.js';
 
-const offset = new Float64Array(3);
+// The cell, edge and gradient functions all search these points.
+const FAMILY = familyOf('cellular2D');
+const BLOCK = catalogue.cellular2D.block;
 
 /** P's cell mod289(floor(P)), and P inside it: fract(P) in 2D, fract(P) - 0.5 in 3D, as the GLSL. */
 export function cellOf(p) {
   const anchor = p.length === 2 ? 0 : 0.5;
-  const coords = p.map(f32);
+  const coords = Array.from(p, f32);
   return { pi: coords.map((v) => mod289(Math.floor(v))), pf: coords.map((v) => f32(fract(v) - anchor)) };
 }
 
@@ -23,9 +28,9 @@ export function cellHash(pi, c) {
 
 /** The feature point's offset from its cell centre, before jitter, for the hash h. */
 export function cellOffset(h, dimensions) {
-  if (dimensions === 2) centredOffset2D(h, offset);
-  else offset3D(h, offset);
-  return dimensions === 2 ? [offset[0], offset[1]] : [offset[0], offset[1], offset[2]];
+  const n = h + TABLE_ORIGIN;
+  const xy = [FAMILY.offsetX[n], FAMILY.offsetY[n]];
+  return dimensions === 2 ? xy : [...xy, FAMILY.offsetZ[n]];
 }
 
 /**
@@ -39,31 +44,23 @@ export function cellDelta(pi, pf, c, jitter) {
   return o;
 }
 
-const squaredLength = (d) => d.reduce((sum, v) => f32(sum + f32(v * v)), 0);
-
 /**
- * F1² and F2² over the 3x3 (3x3x3) block around P, and the offsets of the cells that give
+ * F1 and F2 over the 3x3 (3x3x3) block around P, and the offsets of the cells that give
  * them, with the GLSL's tie rule: a later cell replaces an earlier one only when strictly nearer.
- * @returns {{ dist: [number, number], nearest: number[], second: number[], pi: number[], pf: number[] }}
+ * @param {ArrayLike<number>} p [x, y] or [x, y, z]
+ * @param {number} jitter
+ * @returns {{ F: [number, number], nearest: number[], second: number[], pi: number[], pf: number[] }}
  */
 export function nearestCells(p, jitter) {
   const dimensions = p.length;
   const { pi, pf } = cellOf(p);
-  jitter = f32(jitter);
-  const dist = [Infinity, Infinity];
-  let nearest = null;
-  let second = null;
-  const visit = (c) => {
-    const d = squaredLength(cellDelta(pi, pf, c, jitter));
-    if (d < dist[0]) {
-      [dist[0], dist[1], second, nearest] = [d, dist[0], nearest, c];
-    } else if (d < dist[1]) {
-      dist[1] = d;
-      second = c;
-    }
-  };
-  // The GLSL's order: 2D by columns (x outer); 3D by z layers, then y rows, then x.
-  if (dimensions === 2) for (let i = -1; i <= 1; i++) for (let j = -1; j <= 1; j++) visit([i, j]);
-  else for (let k = -1; k <= 1; k++) for (let j = -1; j <= 1; j++) for (let i = -1; i <= 1; i++) visit([i, j, k]);
-  return { dist, nearest, second, pi, pf };
+  const coords = Array.from(p, f32);
+  const cell = coords.map(Math.floor);
+  const fraction = coords.map(fract);
+  const winners = new Int32Array(2 * dimensions);
+  const F =
+    dimensions === 2
+      ? search2D(FAMILY, EUCLIDEAN, cell[0], cell[1], fraction[0], fraction[1], jitter, BLOCK, winners)
+      : search3D(FAMILY, EUCLIDEAN, cell[0], cell[1], cell[2], fraction[0], fraction[1], fraction[2], jitter, BLOCK, winners);
+  return { F, nearest: Array.from(winners.subarray(0, dimensions)), second: Array.from(winners.subarray(dimensions)), pi, pf };
 }

@@ -2,6 +2,7 @@
 // (the [F1, F2] pair, a number, or a richer function's object) to the one value a view
 // shows. The distance mappings round as the GPU does; shading agrees to float32 rounding.
 import { f32 } from './float32.js';
+import { checkChoice } from '../checks.js';
 
 const distances = (result) => (Array.isArray(result) ? result : result.F);
 
@@ -19,12 +20,9 @@ function shade([gx, gy]) {
  * @typedef {[number, number] | number | import('./index.js').CellularCellResult | import('./index.js').CellularGradResult} CellularResult
  */
 
-/**
- * Each output mapping of the WebGL2 helpers, by the same name, as a function of what the
- * CPU reference returns; `results` in the root module says which mapping reads which function.
- * @type {Readonly<Record<import('../variants.js').CellularOutput, (result: CellularResult) => number>>}
- */
-export const outputs = Object.freeze({
+// Each output mapping of the WebGL2 helpers, by the same name, as a function of what the
+// CPU reference returns; `results` in the root module says which mapping reads which function.
+const MAPPINGS = Object.freeze({
   F1: (result) => distances(result)[0],
   F2: (result) => distances(result)[1],
   'F2-F1': (result) => f32(distances(result)[1] - distances(result)[0]),
@@ -33,3 +31,14 @@ export const outputs = Object.freeze({
   'cell value': (result) => result.value[0],
   shaded: (result) => shade(result.gradF1),
 });
+
+/**
+ * The value the output mapping `output` of the WebGL2 helpers shows for a CPU result.
+ * @param {import('../variants.js').CellularOutput} output
+ * @param {CellularResult} result what a CPU function returned
+ * @returns {number}
+ */
+export function outputValue(output, result) {
+  checkChoice(output, MAPPINGS, 'output');
+  return /** @type {number} */ (MAPPINGS[output](result));
+}

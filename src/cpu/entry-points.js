@@ -1,0 +1,123 @@
+// The makers of the CPU entry points: each reads a catalogue descriptor (dimension, family,
+// block, default jitter, result) and returns the function of that name, its arguments
+// checked as the WebGL2 helpers check theirs.
+import { catalogue, metrics, takesCells, BRUTE_FORCE_BLOCK } from '../catalogue.js';
+import { limits, defaults } from '../limits.js';
+import { CellularError, checkChoice, checkKeys, checkNumber } from '../checks.js';
+import { familyOf, tiledFamily } from './families.js';
+import { search2D, search3D } from './search.js';
+import { EUCLIDEAN, metricCodes } from './metric.js';
+import { readPoint } from './point.js';
+import { cellularCell } from './cell.js';
+import { cellularEdge } from './edge.js';
+import { cellularGrad } from './gradient.js';
+
+// P's cell in [0..2], its fraction in [3..5]; the calls are synchronous, so one will do.
+const split = new Float64Array(6);
+
+/** Checks jitter against limits.jitter. */
+export function checkJitter(jitter, what) {
+  checkNumber(jitter, `${what}: jitter`, limits.jitter.min, limits.jitter.max);
+}
+
+/** Checks point and jitter of the function `name`, and leaves P split in `split`. */
+function readArguments(name, point, jitter) {
+  readPoint(point, catalogue[name].dimension, takesCells(name), name, split);
+  checkJitter(jitter, name);
+}
+
+/** The search of `family` in the dimension's loop, over the P last read into `split`. */
+function searchSplit(dimension, family, metric, jitter, block) {
+  const s = split;
+  return dimension === 2
+    ? search2D(family, metric, s[0], s[1], s[3], s[4], jitter, block)
+    : search3D(family, metric, s[0], s[1], s[2], s[3], s[4], s[5], jitter, block);
+}
+
+/** The names of the options the configurable functions take. */
+const CONFIGURABLE_OPTIONS = ['period', 'seed', 'metric'];
+
+/** The family and metric code of a configurable function's options, checked. */
+function readConfigurable(name, options) {
+  checkKeys(options, CONFIGURABLE_OPTIONS, name);
+  const { dimension } = catalogue[name];
+  const { period = Array(dimension).fill(defaults.period), seed = defaults.seed, metric = defaults.metric } = options;
+  const { min, max } = limits.period;
+  if (!Array.isArray(period) || period.length !== dimension || !period.every((p) => Number.isInteger(p) && p >= min && p <= max)) {
+    throw new CellularError(`${name}: period must be ${dimension} integers in [${min}, ${max}], one per axis, got ${JSON.stringify(period)}`);
+  }
+  if (!Number.isInteger(seed) || seed < limits.seed.min || seed > limits.seed.max) {
+    throw new CellularError(`${name}: seed must be an integer in [${limits.seed.min}, ${limits.seed.max}], got ${JSON.stringify(seed)}`);
+  }
+  checkChoice(metric, metrics, `metric for ${name}`);
+  return { family: tiledFamily(period, seed), metric: metricCodes[metric] };
+}
+
+/**
+ * The function `name` of a vec2-returning descriptor: P (and, if configurable, options) to [F1, F2].
+ * @param {import('../catalogue.js').CellularFunction} name
+ */
+export function distanceFunction(name) {
+  const { dimension, block, defaultJitter, role } = catalogue[name];
+  if (role === 'configurable') {
+    return (point, jitter = defaultJitter, options = {}) => {
+      readArguments(name, point, jitter);
+      const { family, metric } = readConfigurable(name, options);
+      return searchSplit(dimension, family, metric, jitter, block);
+    };
+  }
+  const family = familyOf(name);
+  return (point, jitter = defaultJitter) => {
+    readArguments(name, point, jitter);
+    return searchSplit(dimension, family, EUCLIDEAN, jitter, block);
+  };
+}
+
+// The functions whose result is richer than [F1, F2], by their result type.
+const RICH = {
+  cellular2DCellResult: cellularCell,
+  cellular3DCellResult: cellularCell,
+  float: cellularEdge,
+  cellular2DGradResult: cellularGrad,
+  cellular3DGradResult: cellularGrad,
+};
+
+/**
+ * The function `name` of a cell, edge or gradient descriptor: P to its result.
+ * @param {import('../catalogue.js').CellularFunction} name
+ */
+export function richFunction(name) {
+  const { defaultJitter, returns } = catalogue[name];
+  const compute = RICH[returns];
+  return (point, jitter = defaultJitter) => {
+    readArguments(name, point, jitter);
+    return compute(Array.from(point), jitter);
+  };
+}
+
+/** The functions whose result holds F1 and F2: all but the edge functions. */
+export const WITH_DISTANCES = Object.freeze(Object.keys(catalogue).filter((name) => catalogue[name].returns !== 'float'));
+
+/**
+ * The true F1 and F2 of the feature points of `name` at P: the same search over the brute
+ * force's block, under the function's options if it takes any.
+ * @param {string} name a catalogue function that returns F1 and F2
+ * @param {unknown} point
+ * @param {number} [jitter] the function's default jitter if left out
+ * @param {object} [options] a configurable function's options
+ * @returns {[number, number]}
+ */
+export function bruteForce(name, point, jitter, options = {}) {
+  if (typeof name !== 'string' || !WITH_DISTANCES.includes(name)) {
+    throw new CellularError(`bruteForce: unknown function ${JSON.stringify(name)}; use one of ${WITH_DISTANCES.join(', ')}`);
+  }
+  const { dimension, role, defaultJitter } = catalogue[name];
+  jitter ??= defaultJitter;
+  readArguments(name, point, jitter);
+  if (role === 'configurable') {
+    const { family, metric } = readConfigurable(name, options);
+    return searchSplit(dimension, family, metric, jitter, BRUTE_FORCE_BLOCK);
+  }
+  checkKeys(options, [], `bruteForce of ${name}`);
+  return searchSplit(dimension, familyOf(name), EUCLIDEAN, jitter, BRUTE_FORCE_BLOCK);
+}

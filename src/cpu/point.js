@@ -1,0 +1,49 @@
+// How the CPU entry points read P: checked, rounded to float32 and split into an integer
+// cell and a fraction, as the GLSL splits it (floor and fract). The integer-hash functions
+// also take P already split, as { cell, fraction }, which stays exact far past float32's
+// integers; the GLSL's ivec overloads.
+import { f32, fract } from './float32.js';
+import { CellularError, checkPoint } from '../checks.js';
+
+const INT32 = 2 ** 31;
+
+/**
+ * @typedef {object} CellPoint P as an int32 cell and a fraction inside it: P = cell + fraction
+ * @property {number[]} cell integers in [-2^31, 2^31)
+ * @property {number[]} fraction finite numbers, usually in [0, 1)
+ */
+
+/**
+ * Checks `point` and writes its cell into out[0..2] and its fraction into out[3..5].
+ * @param {unknown} point [x, y], [x, y, z], or with `takesCells` a CellPoint
+ * @param {2 | 3} dimension
+ * @param {boolean} takesCells whether a CellPoint is allowed
+ * @param {string} what the function, for messages
+ * @param {Float64Array} out
+ */
+export function readPoint(point, dimension, takesCells, what, out) {
+  if (takesCells && point !== null && typeof point === 'object' && !Array.isArray(point) && !ArrayBuffer.isView(point)) {
+    const { cell, fraction, ...rest } = /** @type {CellPoint} */ (point);
+    const extra = Object.keys(rest);
+    if (extra.length > 0) throw new CellularError(`unknown key "${extra[0]}" in ${what}'s point; allowed: cell, fraction`);
+    checkPoint(cell, dimension, `${what}: point.cell`);
+    checkPoint(fraction, dimension, `${what}: point.fraction`);
+    for (let axis = 0; axis < dimension; axis++) {
+      if (!Number.isInteger(cell[axis]) || cell[axis] < -INT32 || cell[axis] >= INT32) {
+        throw new CellularError(`${what}: point.cell[${axis}] must be an int32 (an integer in [-2^31, 2^31)), got ${cell[axis]}`);
+      }
+      out[axis] = cell[axis];
+      out[3 + axis] = f32(fraction[axis]);
+    }
+    return;
+  }
+  const shapes = takesCells ? ' or { cell, fraction }' : '';
+  if (point === undefined) throw new CellularError(`${what} needs a point ${dimension === 2 ? '[x, y]' : '[x, y, z]'}${shapes}`);
+  checkPoint(point, dimension, `${what}: point`);
+  for (let axis = 0; axis < dimension; axis++) {
+    const x = f32(point[axis]);
+    // The GLSL's ivec(floor(P)) for the integer hash; the mod-289 hash reduces the float itself.
+    out[axis] = takesCells ? Math.floor(x) | 0 : Math.floor(x);
+    out[3 + axis] = fract(x);
+  }
+}
