@@ -5,14 +5,19 @@
 // win a tie is settled by the GLSL's order separately, see search.js).
 import { EUCLIDEAN, CHEBYSHEV } from './metric.js';
 
-export const CENTRE_OUT = [0, -1, 1, -2, 2];
+// P's own cell first, then on each ring the side P leans to: for P below its anchor, and above.
+export const CENTRE_OUT_LOW = [0, -1, 1, -2, 2];
+export const CENTRE_OUT_HIGH = [0, 1, -1, 2, -2];
 
-// Every layout keeps its feature point within jitter of the cell's anchor on each axis
-// (offsets are at most 13/14 in units of jitter), so along an axis on which P is c from the
-// anchor, the point is at least |c| - jitter away.
+// A family's feature points stay within `reach` of their cell's anchor on each axis
+// (families.js: the largest offset there, times jitter), so along an axis on which P is c
+// from the anchor, the point is at least |c| - reach away; the float32 rounding of the
+// point's delta can take at most REACH_MARGIN off that.
+export const REACH_MARGIN = 1e-6;
+
 /** A lower bound, in the metric's compared units, on the distance along one axis to a point of the cell. */
-export function axisGap(c, jitter, metric) {
-  const gap = Math.abs(c) - jitter;
+export function axisGap(c, reach, metric) {
+  const gap = Math.abs(c) - reach;
   if (gap <= 0) return 0;
   return metric === EUCLIDEAN ? gap * gap : gap;
 }

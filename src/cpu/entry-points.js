@@ -17,13 +17,26 @@ const split = new Float64Array(6);
 
 /** Checks jitter against limits.jitter. */
 export function checkJitter(jitter, what) {
-  checkNumber(jitter, `${what}: jitter`, limits.jitter.min, limits.jitter.max);
+  const { min, max } = limits.jitter;
+  // NaN and non-numbers fail the comparisons, so only a bad jitter goes to checkNumber, which says why.
+  if (!(typeof jitter === 'number' && jitter >= min && jitter <= max)) checkNumber(jitter, `${what}: jitter`, min, max);
 }
 
-/** Checks point and jitter of the function `name`, and leaves P split in `split`. */
-function readArguments(name, point, jitter) {
-  readPoint(point, catalogue[name].dimension, takesCells(name), name, split);
-  checkJitter(jitter, name);
+/**
+ * What a call of the function `name` needs from its descriptor, read once: lookups by name
+ * cost as much as a small search.
+ */
+function callFacts(name) {
+  const { dimension, block, defaultJitter, role, returns } = catalogue[name];
+  return { name, dimension, block, defaultJitter, role, returns, takesCells: takesCells(name), family: role === 'configurable' ? null : familyOf(name) };
+}
+
+const FACTS = new Map(Object.keys(catalogue).map((name) => [name, callFacts(name)]));
+
+/** Checks point and jitter of a call, and leaves P split in `split`. */
+function readArguments(facts, point, jitter) {
+  readPoint(point, facts.dimension, facts.takesCells, facts.name, split);
+  checkJitter(jitter, facts.name);
 }
 
 /** The search of `family` in the dimension's loop, over the P last read into `split`. */
@@ -58,17 +71,17 @@ function readConfigurable(name, options) {
  * @param {import('../catalogue.js').CellularFunction} name
  */
 export function distanceFunction(name) {
-  const { dimension, block, defaultJitter, role } = catalogue[name];
+  const facts = FACTS.get(name);
+  const { dimension, block, defaultJitter, role, family } = facts;
   if (role === 'configurable') {
     return (point, jitter = defaultJitter, options = {}) => {
-      readArguments(name, point, jitter);
-      const { family, metric } = readConfigurable(name, options);
-      return searchSplit(dimension, family, metric, jitter, block);
+      readArguments(facts, point, jitter);
+      const tiled = readConfigurable(name, options);
+      return searchSplit(dimension, tiled.family, tiled.metric, jitter, block);
     };
   }
-  const family = familyOf(name);
   return (point, jitter = defaultJitter) => {
-    readArguments(name, point, jitter);
+    readArguments(facts, point, jitter);
     return searchSplit(dimension, family, EUCLIDEAN, jitter, block);
   };
 }
@@ -87,13 +100,15 @@ const RICH = {
  * @param {import('../catalogue.js').CellularFunction} name
  */
 export function richFunction(name) {
-  const { defaultJitter, returns } = catalogue[name];
-  const compute = RICH[returns];
-  return (point, jitter = defaultJitter) => {
-    readArguments(name, point, jitter);
+  const facts = FACTS.get(name);
+  const compute = RICH[facts.returns];
+  return (point, jitter = facts.defaultJitter) => {
+    readArguments(facts, point, jitter);
     return compute(Array.from(point), jitter);
   };
 }
+
+const NO_OPTIONS = Object.freeze({});
 
 /** The functions whose result holds F1 and F2: all but the edge functions. */
 export const WITH_DISTANCES = Object.freeze(Object.keys(catalogue).filter((name) => catalogue[name].returns !== 'float'));
@@ -107,17 +122,17 @@ export const WITH_DISTANCES = Object.freeze(Object.keys(catalogue).filter((name)
  * @param {object} [options] a configurable function's options
  * @returns {[number, number]}
  */
-export function bruteForce(name, point, jitter, options = {}) {
-  if (typeof name !== 'string' || !WITH_DISTANCES.includes(name)) {
+export function bruteForce(name, point, jitter, options = NO_OPTIONS) {
+  const facts = FACTS.get(name);
+  if (facts === undefined || facts.returns === 'float') {
     throw new CellularError(`bruteForce: unknown function ${JSON.stringify(name)}; use one of ${WITH_DISTANCES.join(', ')}`);
   }
-  const { dimension, role, defaultJitter } = catalogue[name];
-  jitter ??= defaultJitter;
-  readArguments(name, point, jitter);
-  if (role === 'configurable') {
-    const { family, metric } = readConfigurable(name, options);
-    return searchSplit(dimension, family, metric, jitter, BRUTE_FORCE_BLOCK);
+  jitter ??= facts.defaultJitter;
+  readArguments(facts, point, jitter);
+  if (facts.role === 'configurable') {
+    const tiled = readConfigurable(name, options);
+    return searchSplit(facts.dimension, tiled.family, tiled.metric, jitter, BRUTE_FORCE_BLOCK);
   }
-  checkKeys(options, [], `bruteForce of ${name}`);
-  return searchSplit(dimension, familyOf(name), EUCLIDEAN, jitter, BRUTE_FORCE_BLOCK);
+  if (options !== NO_OPTIONS) checkKeys(options, [], `bruteForce of ${name}`);
+  return searchSplit(facts.dimension, facts.family, EUCLIDEAN, jitter, BRUTE_FORCE_BLOCK);
 }

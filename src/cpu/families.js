@@ -46,12 +46,17 @@ const PCG_DEPTH = [FIVE_SIXTHS, -FIVE_TWELFTHS];
  * @property {Float64Array} offsetZ
  * @property {Float64Array} scale pcg3d offset scale per axis
  * @property {Float64Array} bias pcg3d offset bias per axis
+ * @property {Float64Array} reach the largest |offset| per axis, so a point lies within jitter · reach of its anchor
  * @property {Float64Array} period TILED: the period per axis
  * @property {number} seed TILED: the seed as the hash adds it
  */
 
 /** @returns {Readonly<CellFamily>} */
 function family({ hash = MOD289, anchor = 0.5, lifted = false, xy = CENTRED, pcgXY = PCG_CENTRED, period = [289, 289, 289], seed = 0 }) {
+  const reach =
+    hash === PCG3D
+      ? [pcgXY, pcgXY, PCG_DEPTH].map(([scale, bias]) => Math.max(Math.abs(bias), Math.abs(scale + bias)))
+      : [...xy, DEPTH].map((table) => Math.max(...table.map(Math.abs)));
   return Object.freeze({
     hash,
     anchor,
@@ -61,6 +66,7 @@ function family({ hash = MOD289, anchor = 0.5, lifted = false, xy = CENTRED, pcg
     offsetZ: DEPTH,
     scale: Float64Array.of(pcgXY[0], pcgXY[0], PCG_DEPTH[0]),
     bias: Float64Array.of(pcgXY[1], pcgXY[1], PCG_DEPTH[1]),
+    reach: Float64Array.from(reach),
     period: Float64Array.from(period),
     seed: f32(seedTerm(seed)),
   });

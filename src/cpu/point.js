@@ -13,6 +13,16 @@ const INT32 = 2 ** 31;
  * @property {number[]} fraction finite numbers, usually in [0, 1)
  */
 
+/** The common case, tested first since it is on every call's path: an array of `dimension` finite numbers. */
+function isPlainPoint(point, dimension) {
+  if (!Array.isArray(point) || point.length !== dimension) return false;
+  for (let axis = 0; axis < dimension; axis++) {
+    const x = point[axis];
+    if (typeof x !== 'number' || x - x !== 0) return false;
+  }
+  return true;
+}
+
 /**
  * Checks `point` and writes its cell into out[0..2] and its fraction into out[3..5].
  * @param {unknown} point [x, y], [x, y, z], or with `takesCells` a CellPoint
@@ -37,9 +47,10 @@ export function readPoint(point, dimension, takesCells, what, out) {
     }
     return;
   }
-  const shapes = takesCells ? ' or { cell, fraction }' : '';
-  if (point === undefined) throw new CellularError(`${what} needs a point ${dimension === 2 ? '[x, y]' : '[x, y, z]'}${shapes}`);
-  checkPoint(point, dimension, `${what}: point`);
+  if (point === undefined) {
+    throw new CellularError(`${what} needs a point ${dimension === 2 ? '[x, y]' : '[x, y, z]'}${takesCells ? ' or { cell, fraction }' : ''}`);
+  }
+  if (!isPlainPoint(point, dimension)) checkPoint(point, dimension, `${what}: point`);
   for (let axis = 0; axis < dimension; axis++) {
     const x = f32(point[axis]);
     // The GLSL's ivec(floor(P)) for the integer hash; the mod-289 hash reduces the float itself.

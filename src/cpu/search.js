@@ -12,8 +12,8 @@ import { f32, mod289, permute } from './float32.js';
 import { pcg3d, unit } from './pcg.js';
 import { wrap } from './tiling.js';
 import { MOD289, TILED, PCG3D, TABLE_ORIGIN } from './families.js';
-import { compare2, compare3, distance } from './metric.js';
-import { CENTRE_OUT, axisGap, joinGaps, SKIP_FACTOR } from './cell-order.js';
+import { EUCLIDEAN, compare2, compare3, distance } from './metric.js';
+import { CENTRE_OUT_LOW, CENTRE_OUT_HIGH, REACH_MARGIN, axisGap, joinGaps, SKIP_FACTOR } from './cell-order.js';
 
 const lanes = new Uint32Array(3);
 
@@ -21,6 +21,12 @@ const lanes = new Uint32Array(3);
 // y rows, then x. Offsets lie in -8..7, four bits each.
 const rank2D = (i, j) => ((i + 8) << 4) | (j + 8);
 const rank3D = (i, j, k) => ((k + 8) << 8) | ((j + 8) << 4) | (i + 8);
+
+/** The z offset of a lifted 2D family's point: its table's for a mod-289 hash h, else pcg3d's third lane's. */
+function liftOf(family, h) {
+  if (family.hash !== PCG3D) return family.offsetZ[h];
+  return f32(f32(unit(lanes[2]) * family.scale[2]) + family.bias[2]);
+}
 
 /** Writes the offsets (i, j[, k]) of the cells ranked r1 and r2 into `winners`. */
 function writeWinners(winners, dimension, r1, r2) {
@@ -45,8 +51,12 @@ function writeWinners(winners, dimension, r1, r2) {
  * @returns {[number, number]} [F1, F2] under the metric, float32 values
  */
 export function search2D(family, metric, cellX, cellY, fx, fy, jitter, block, winners = null) {
-  const { hash, anchor, lifted, offsetX, offsetY, offsetZ, scale, bias, period, seed } = family;
+  const { hash, anchor, lifted, offsetX, offsetY, scale, bias, reach, period, seed } = family;
+  const scaleXY = scale[0];
+  const biasXY = bias[0];
   jitter = f32(jitter);
+  const reachX = jitter * reach[0] + REACH_MARGIN;
+  const reachY = jitter * reach[1] + REACH_MARGIN;
   const pix = hash === MOD289 ? mod289(cellX) : cellX;
   const piy = hash === MOD289 ? mod289(cellY) : cellY;
   const sx = block.quadrant && fx < anchor ? -1 : 0;
@@ -55,33 +65,32 @@ export function search2D(family, metric, cellX, cellY, fx, fy, jitter, block, wi
   let f2 = Infinity;
   let r1 = 0;
   let r2 = 0;
-  for (const i of CENTRE_OUT) {
+  for (const i of fx < anchor ? CENTRE_OUT_LOW : CENTRE_OUT_HIGH) {
     if (i < block.from + sx || i > block.to + sx) continue;
     const cx = f32(fx - (i + anchor));
-    const gapX = axisGap(cx, jitter, metric);
+    const gapX = axisGap(cx, reachX, metric);
     if (gapX > f2 * SKIP_FACTOR) continue;
     let hx = 0;
     if (hash === MOD289) hx = permute(f32(pix + i));
     else if (hash === TILED) hx = permute(f32(permute(wrap(f32(pix + i), period[0])) + seed));
-    for (const j of CENTRE_OUT) {
+    for (const j of fy < anchor ? CENTRE_OUT_LOW : CENTRE_OUT_HIGH) {
       if (j < block.from + sy || j > block.to + sy) continue;
       const cy = f32(fy - (j + anchor));
-      if (joinGaps(gapX, axisGap(cy, jitter, metric), metric) > f2 * SKIP_FACTOR) continue;
-      let ox, oy, oz;
+      if (joinGaps(gapX, axisGap(cy, reachY, metric), metric) > f2 * SKIP_FACTOR) continue;
+      let ox, oy;
+      let h = 0;
       if (hash === PCG3D) {
         pcg3d((cellX + i) | 0, (cellY + j) | 0, 0, lanes);
-        ox = f32(f32(unit(lanes[0]) * scale[0]) + bias[0]);
-        oy = f32(f32(unit(lanes[1]) * scale[1]) + bias[1]);
-        oz = f32(f32(unit(lanes[2]) * scale[2]) + bias[2]);
+        ox = f32(f32(unit(lanes[0]) * scaleXY) + biasXY);
+        oy = f32(f32(unit(lanes[1]) * scaleXY) + biasXY);
       } else {
-        const h = hash === MOD289 ? permute(f32(f32(hx + piy) + j)) : permute(f32(hx + wrap(f32(piy + j), period[1])));
-        ox = offsetX[h + TABLE_ORIGIN];
-        oy = offsetY[h + TABLE_ORIGIN];
-        oz = offsetZ[h + TABLE_ORIGIN];
+        h = TABLE_ORIGIN + (hash === MOD289 ? permute(f32(f32(hx + piy) + j)) : permute(f32(hx + wrap(f32(piy + j), period[1]))));
+        ox = offsetX[h];
+        oy = offsetY[h];
       }
       const dx = f32(cx + f32(jitter * ox));
       const dy = f32(cy + f32(jitter * oy));
-      const d = lifted ? compare3(dx, dy, f32(jitter * oz), metric) : compare2(dx, dy, metric);
+      const d = lifted ? compare3(dx, dy, f32(jitter * liftOf(family, h)), metric) : metric === EUCLIDEAN ? f32(f32(dx * dx) + f32(dy * dy)) : compare2(dx, dy, metric);
       if (d > f2) continue;
       const r = rank2D(i, j);
       if (d < f1 || (d === f1 && r < r1)) {
@@ -115,8 +124,11 @@ export function search2D(family, metric, cellX, cellY, fx, fy, jitter, block, wi
  * @returns {[number, number]} [F1, F2] under the metric, float32 values
  */
 export function search3D(family, metric, cellX, cellY, cellZ, fx, fy, fz, jitter, block, winners = null) {
-  const { hash, anchor, offsetX, offsetY, offsetZ, scale, bias, period, seed } = family;
+  const { hash, anchor, offsetX, offsetY, offsetZ, scale, bias, reach, period, seed } = family;
   jitter = f32(jitter);
+  const reachX = jitter * reach[0] + REACH_MARGIN;
+  const reachY = jitter * reach[1] + REACH_MARGIN;
+  const reachZ = jitter * reach[2] + REACH_MARGIN;
   const pix = hash === MOD289 ? mod289(cellX) : cellX;
   const piy = hash === MOD289 ? mod289(cellY) : cellY;
   const piz = hash === MOD289 ? mod289(cellZ) : cellZ;
@@ -130,26 +142,26 @@ export function search3D(family, metric, cellX, cellY, cellZ, fx, fy, fz, jitter
   let f2 = Infinity;
   let r1 = 0;
   let r2 = 0;
-  for (const i of CENTRE_OUT) {
+  for (const i of px < 0 ? CENTRE_OUT_LOW : CENTRE_OUT_HIGH) {
     if (i < block.from + sx || i > block.to + sx) continue;
     const cx = f32(px - i);
-    const gapX = axisGap(cx, jitter, metric);
+    const gapX = axisGap(cx, reachX, metric);
     if (gapX > f2 * SKIP_FACTOR) continue;
     let hx = 0;
     if (hash === MOD289) hx = permute(f32(pix + i));
     else if (hash === TILED) hx = permute(f32(permute(wrap(f32(pix + i), period[0])) + seed));
-    for (const j of CENTRE_OUT) {
+    for (const j of py < 0 ? CENTRE_OUT_LOW : CENTRE_OUT_HIGH) {
       if (j < block.from + sy || j > block.to + sy) continue;
       const cy = f32(py - j);
-      const gapXY = joinGaps(gapX, axisGap(cy, jitter, metric), metric);
+      const gapXY = joinGaps(gapX, axisGap(cy, reachY, metric), metric);
       if (gapXY > f2 * SKIP_FACTOR) continue;
       let hxy = 0;
       if (hash === MOD289) hxy = permute(f32(f32(hx + piy) + j));
       else if (hash === TILED) hxy = permute(f32(hx + wrap(f32(piy + j), period[1])));
-      for (const k of CENTRE_OUT) {
+      for (const k of pz < 0 ? CENTRE_OUT_LOW : CENTRE_OUT_HIGH) {
         if (k < block.from + sz || k > block.to + sz) continue;
         const cz = f32(pz - k);
-        if (joinGaps(gapXY, axisGap(cz, jitter, metric), metric) > f2 * SKIP_FACTOR) continue;
+        if (joinGaps(gapXY, axisGap(cz, reachZ, metric), metric) > f2 * SKIP_FACTOR) continue;
         let ox, oy, oz;
         if (hash === PCG3D) {
           pcg3d((cellX + i) | 0, (cellY + j) | 0, (cellZ + k) | 0, lanes);
