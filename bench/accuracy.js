@@ -24,17 +24,9 @@ export const hasDistances = (variant) => resultTypes[variants[variant].returns].
 /** [F1, F2] of a CPU function's result: the array itself, or a struct's F. */
 export const distancesOf = (result) => (Array.isArray(result) ? result : result.F);
 
-/** The brute force over `variant`'s feature points, or null when there is none. */
+/** The brute force over `variant`'s feature points, (point, jitter) => [F1, F2]; null for a function without F1 and F2. */
 export function exactOf(variant) {
-  const { is3D, integerHash } = variants[variant];
-  const exact = is3D ? (integerHash ? cpu.exactCellular3DInt : cpu.exactCellular3D) : integerHash ? cpu.exactCellular2DInt : cpu.exactCellular2D;
-  try {
-    if (is3D) exact(0.5, 0.5, 0.5, 1, variant);
-    else exact(0.5, 0.5, 1, variant);
-  } catch {
-    return null;
-  }
-  return exact;
+  return hasDistances(variant) ? (point, jitter) => cpu.bruteForce(variant, point, jitter) : null;
 }
 
 /**
@@ -52,17 +44,9 @@ export function measure(variant, jitter, n, seed = 1) {
   let f1MaxError = 0;
   let f2MaxError = 0;
   for (let i = 0; i < n; i++) {
-    let got;
-    let truth;
-    if (is3D) {
-      const [x, y, z] = [coordinate(), coordinate(), coordinate()];
-      got = distancesOf(fast(x, y, z, jitter));
-      truth = exact(x, y, z, jitter, variant);
-    } else {
-      const [x, y] = [coordinate(), coordinate()];
-      got = distancesOf(fast(x, y, jitter));
-      truth = exact(x, y, jitter, variant);
-    }
+    const p = is3D ? [coordinate(), coordinate(), coordinate()] : [coordinate(), coordinate()];
+    const got = distancesOf(fast(p, jitter));
+    const truth = exact(p, jitter);
     const e1 = Math.abs(got[0] - truth[0]);
     const e2 = Math.abs(got[1] - truth[1]);
     if (e1 > THRESHOLD) f1Wrong++;

@@ -3,7 +3,7 @@
 // raster of points, repeats interleaved as on the GPU.
 import FastNoiseLite from 'fastnoise-lite';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/index.js';
+import { catalogue } from '../src/catalogue.js';
 import { summarise } from './stats.js';
 
 const SCALE = 1 / 32;
@@ -54,13 +54,12 @@ function fastNoiseLite(dimensions) {
 /** Every CPU case: { id, label, reference, noise, loop }. */
 export function cpuCases() {
   const cases = [];
-  for (const variant of ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2']) {
-    const { is3D, defaultJitter } = variants[variant];
-    const fast = `fast${variant[0].toUpperCase()}${variant.slice(1)}`;
-    const args = is3D ? `x, y, z, ${defaultJitter}` : `x, y, ${defaultJitter}`;
+  for (const [variant, fast] of Object.entries(cpu.fastFunctions)) {
+    const { dimension, defaultJitter } = catalogue[variant];
+    const args = dimension === 3 ? `[x, y, z], ${defaultJitter}` : `[x, y], ${defaultJitter}`;
     const loop = () => makeLoop(`const F = noise(${args}); sink += F[0] + F[1];`);
     cases.push({ id: `${variant} reference`, label: `${variant}, float32 reference`, reference: null, noise: cpu[variant], loop: loop() });
-    cases.push({ id: `${variant} fast`, label: `${fast}, float64`, reference: `${variant} reference`, noise: cpu[fast], loop: loop() });
+    cases.push({ id: `${variant} fast`, label: `${fast.name}, float64`, reference: `${variant} reference`, noise: fast, loop: loop() });
   }
   cases.push(fastNoiseLite(2), fastNoiseLite(3));
   return cases;

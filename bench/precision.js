@@ -18,9 +18,13 @@ const OTHER_AXES = [0.37, 0.61];
 
 /** The first float of a CPU function's result: F1, or the value of a float function. */
 const firstOf = (result) => (typeof result === 'number' ? result : Array.isArray(result) ? result[0] : result.F[0]);
-const plain = (variant, x) => cpu[variant](x, ...OTHER_AXES.slice(0, variants[variant].is3D ? 2 : 1));
-const atCell = (variant, cell, f) =>
-  variants[variant].is3D ? cpu[`${variant}Cell`](cell, 0, 0, f, ...OTHER_AXES) : cpu[`${variant}Cell`](cell, 0, f, OTHER_AXES[0]);
+const otherAxes = (variant) => OTHER_AXES.slice(0, variants[variant].is3D ? 2 : 1);
+const plain = (variant, x) => cpu[variant]([x, ...otherAxes(variant)]);
+// The integer-hash functions take P as { cell, fraction } too: cell (start, 0[, 0]), fraction (f, the other axes).
+const atCell = (variant, cell, f) => {
+  const others = otherAxes(variant);
+  return cpu[variant]({ cell: [cell, ...others.map(() => 0)], fraction: [f, ...others] });
+};
 
 /**
  * How many steps F1 (or a float function's value) takes across the cell [start, start + 1) along x, sampled at SAMPLES
@@ -52,7 +56,7 @@ export function period(variant, axis, maxShift = 2048) {
   const components = variants[variant].is3D ? 3 : 2;
   // Points on a 1/64 grid below 2^10: exact in float32 before and after any shift tried.
   const points = Array.from({ length: 64 }, (_, n) => Array.from({ length: components }, (_, c) => ((n * 37 + c * 101) % 640) / 64 - 5));
-  const evaluate = (p) => firstOf(cpu[variant](...p));
+  const evaluate = (p) => firstOf(cpu[variant](p));
   const values = points.map(evaluate);
   for (let shift = 1; shift <= maxShift; shift++) {
     const repeats = points.every((p, n) => {

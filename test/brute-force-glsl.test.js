@@ -45,7 +45,7 @@ describe.each([
   ['cellular2DBruteForce', cellular2DBruteForce, cellular2D, false],
   ['cellular3DBruteForce', cellular3DBruteForce, cellular3D, true],
 ])('%s on the GPU', (name, source, fastSource, is3D) => {
-  const exact = is3D ? cpu.exactCellular3D : cpu.exactCellular2D;
+  const exact = (p, jitter) => cpu.bruteForce(name, p, jitter);
   const cases = [0, 289, -289, 1e4].flatMap((offset) => [0.5, 1].map((jitter) => [offset, jitter]));
 
   test.each(cases)('matches the CPU brute force from offset %d, jitter %d', (offset, jitter) => {

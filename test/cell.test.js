@@ -22,7 +22,7 @@ describe.each(cases)('%s', (variant, plain, components) => {
 
   test(`F equals ${plain} bit for bit on the CPU`, () => {
     for (const jitter of JITTERS) {
-      for (let n = 0; n < count; n++) expect(cpu[variant](...point(n), jitter).F).toEqual(cpu[plain](...point(n), jitter));
+      for (let n = 0; n < count; n++) expect(cpu[variant](point(n), jitter).F).toEqual(cpu[plain](point(n), jitter));
     }
   });
 
@@ -32,7 +32,7 @@ describe.each(cases)('%s', (variant, plain, components) => {
     let worst = 0;
     for (let n = 0; n < count; n++) {
       const p = point(n);
-      const { F, nearest, second } = cpu[variant](...p, 1);
+      const { F, nearest, second } = cpu[variant](p, 1);
       const distance = (q) => Math.hypot(...q.map((v, axis) => v - p[axis]));
       worst = Math.max(worst, Math.abs(distance(nearest) - F[0]), Math.abs(distance(second) - F[1]));
     }
@@ -44,7 +44,7 @@ describe.each(cases)('%s', (variant, plain, components) => {
     const byPoint = new Map();
     for (let n = 0; n < count; n++) {
       const p = point(n);
-      const { nearest, value } = cpu[variant](...p, 1);
+      const { nearest, value } = cpu[variant](p, 1);
       expect(value[0]).toBeGreaterThanOrEqual(0);
       expect(value[0]).toBeLessThan(1);
       // Every P whose nearest point is the same point sees the same value.
@@ -53,7 +53,7 @@ describe.each(cases)('%s', (variant, plain, components) => {
       byPoint.set(key, value[0]);
       const shifted = Array.from(p, (v, axis) => (axis === 0 ? Math.round(v) + 289.25 : Math.round(v) + 0.25));
       const unshifted = shifted.map((v, axis) => (axis === 0 ? v - 289 : v));
-      expect(cpu[variant](...shifted, 1).value).toEqual(cpu[variant](...unshifted, 1).value);
+      expect(cpu[variant](shifted, 1).value).toEqual(cpu[variant](unshifted, 1).value);
     }
     // 4096 random points in 600^d cells fall in many distinct cells, so a value that did not
     // depend on the cell would show: the values spread over most of [0, 1).

@@ -42,8 +42,8 @@ function expectedSamples({ variant, output, width, height, scale, offset, z, jit
     const y = f32(f32((height - 1 - row + 0.5) * f32(scale)) + f32(offset[1]));
     for (let i = 0; i < width; i++) {
       const x = f32(f32((i + 0.5) * f32(scale)) + f32(offset[0]));
-      const F = variants[variant].is3D ? cpu[variant](x, y, z, jitter) : cpu[variant](x, y, jitter);
-      samples.push(Math.round(Math.min(1, Math.max(0, cpu.outputs[output](F))) * max));
+      const F = cpu[variant](variants[variant].is3D ? [x, y, z] : [x, y], jitter);
+      samples.push(Math.round(Math.min(1, Math.max(0, cpu.outputValue(output, F))) * max));
     }
   }
   return samples;

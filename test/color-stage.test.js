@@ -39,7 +39,7 @@ describe.each(Object.keys(ramps))('the %s ramp', (ramp) => {
     let max = 0;
     for (let j = 0; j < SIDE; j++) {
       for (let i = 0; i < SIDE; i++) {
-        const [f1] = cpu.cellular2D((i + 0.5) * VIEW.scale + VIEW.offset[0], (j + 0.5) * VIEW.scale + VIEW.offset[1], VIEW.jitter);
+        const [f1] = cpu.cellular2D([(i + 0.5) * VIEW.scale + VIEW.offset[0], (j + 0.5) * VIEW.scale + VIEW.offset[1]], VIEW.jitter);
         const expected = rampColor(ramp, tone(f1, contrast, invert));
         for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(pixels[4 * (j * SIDE + i) + c] - expected[c]));
       }

@@ -8,10 +8,10 @@ const POINTS = 20000;
 const CENTRES = [0, 289, -289, 1e4, 1e5];
 const HALF_WIDTH = 8;
 
-describe.each(['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'])('fast %s agrees with the float32 reference', (variant) => {
+describe.each(Object.keys(cpu.fastFunctions))('fast %s agrees with the float32 reference', (variant) => {
   const { is3D, defaultJitter } = variants[variant];
   const components = is3D ? 3 : 2;
-  const fast = cpu[`fast${variant[0].toUpperCase()}${variant.slice(1)}`];
+  const fast = cpu.fastFunctions[variant];
   const cases = CENTRES.flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
 
   test.each(cases)('around %d, jitter %d', (centre, jitter) => {
@@ -19,8 +19,8 @@ describe.each(['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'])('fas
     let max = 0;
     for (let n = 0; n < POINTS; n++) {
       const p = points.subarray(n * components, (n + 1) * components);
-      const [r1, r2] = cpu[variant](...p, jitter);
-      const [f1, f2] = fast(...p, jitter);
+      const [r1, r2] = cpu[variant](p, jitter);
+      const [f1, f2] = fast(p, jitter);
       max = Math.max(max, Math.abs(f1 - r1), Math.abs(f2 - r2));
     }
     console.log(`fast ${variant} around ${centre}, jitter ${jitter}: ${POINTS} points, max |ΔF| ${max.toExponential(2)}`);

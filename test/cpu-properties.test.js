@@ -5,7 +5,7 @@ import { variants } from '../src/variants.js';
 import { random, randomPoints } from './random.js';
 
 const is3D = (variant) => variants[variant].is3D;
-const evaluate = (variant, p, jitter) => (is3D(variant) ? cpu[variant](p[0], p[1], p[2], jitter) : cpu[variant](p[0], p[1], jitter));
+const evaluate = (variant, p, jitter) => cpu[variant](p, jitter);
 
 // The functions that return vec2(F1, F2); the richer ones have their own tests.
 const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
@@ -50,17 +50,17 @@ test.each([
   ['cellular2D', 2],
   ['cellular3D', 3],
 ])('%s F1 equals the brute-force F1 on 10^5 random points', { timeout: 60000 }, (variant, components) => {
-  const exact = components === 2 ? cpu.exactCellular2D : cpu.exactCellular3D;
   const points = randomPoints(23, 100000, components, 0, 400);
   let wrong = 0;
   for (let n = 0; n < 100000; n++) {
     const p = points.subarray(n * components, (n + 1) * components);
-    if (evaluate(variant, p)[0] !== exact(...p, 1, variant)[0]) wrong++;
+    if (evaluate(variant, p)[0] !== cpu.bruteForce(variant, p, 1)[0]) wrong++;
   }
   expect(wrong).toBe(0);
 });
 
-test('the brute force rejects an unknown layout', () => {
-  expect(() => cpu.exactCellular2D(0, 0, 1, 'cellular3D')).toThrow(/unknown layout "cellular3D"; use one of cellular2D, cellular2x2/);
-  expect(() => cpu.exactCellular3D(0, 0, 0, 1, 'nope')).toThrow(/unknown layout "nope"; use one of cellular3D, cellular2x2x2/);
+test('the brute force rejects a function without F1 and F2, and a point of the wrong dimension', () => {
+  expect(() => cpu.bruteForce('cellular2DEdge', [0, 0])).toThrow(/bruteForce: unknown function "cellular2DEdge"; use one of cellular2D, cellular2x2/);
+  expect(() => cpu.bruteForce('nope', [0, 0, 0])).toThrow(/unknown function "nope"/);
+  expect(() => cpu.bruteForce('cellular3D', [0, 0])).toThrow(/cellular3D: point must have 3 coordinates \[x, y, z\], got 2/);
 });

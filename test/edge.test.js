@@ -60,7 +60,7 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
         const { edge } = exactEdge(point(n), jitter, radius);
         const found = edgeSearch(point(n), jitter);
         worst = Math.max(worst, Math.abs(found.edge - edge));
-        reach = Math.max(reach, cpu[plain](...point(n), jitter)[0] + 2 * found.edge);
+        reach = Math.max(reach, cpu[plain](point(n), jitter)[0] + 2 * found.edge);
         if (found.ring) rings++;
       }
       console.log(
@@ -76,15 +76,14 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     // The second pass covers the 5x5 (5x5x5) cells around P and adds the ring 3 away only
     // where F1 + 2 edge says a point there could be nearer; forcing the ring checks that code.
     for (let n = 0; n < count; n += 4) {
-      expect(edgeSearch(point(n), 1, 'always').edge).toBe(cpu[variant](...point(n), 1));
+      expect(edgeSearch(point(n), 1, 'always').edge).toBe(cpu[variant](point(n), 1));
     }
   });
 
   test('lies between (F2 - F1) / 2 and (F1 + F2) / 2', () => {
-    const exact = components === 2 ? cpu.exactCellular2D : cpu.exactCellular3D;
     for (let n = 0; n < count; n++) {
-      const edge = cpu[variant](...point(n), 1);
-      const [f1, f2] = exact(...point(n), 1, plain);
+      const edge = cpu[variant](point(n), 1);
+      const [f1, f2] = cpu.bruteForce(plain, point(n), 1);
       // For every other point b: (|b - P|^2 - F1^2) / (2 |b - a|) >= (|b - P| - F1) / 2, as
       // |b - a| <= |b - P| + F1; and for the second-nearest b, |b - a| >= F2 - F1.
       expect(edge).toBeGreaterThanOrEqual((f2 - f1) / 2 - edgeBound(components));
@@ -118,7 +117,7 @@ test('cellular3DEdge finds a face whose points are 3 cubes apart', () => {
   const missing = Math.min(...aroundA.map((q) => bisectorDistance(a.delta, q.delta)));
   console.log(`P ${P}: edge ${edge.toFixed(6)}; over the 5x5x5 cubes around the nearest point's cube: ${missing.toFixed(6)}`);
   expect(missing - edge).toBeGreaterThan(edgeBound(3));
-  expect(Math.abs(cpu.cellular3DEdge(...P, 1) - edge)).toBeLessThanOrEqual(edgeBound(3));
+  expect(Math.abs(cpu.cellular3DEdge(P, 1) - edge)).toBeLessThanOrEqual(edgeBound(3));
   expect(Math.abs(compare(webgl2(), 'cellular3DEdge', new Float32Array(P), 1).maxDelta.value)).toBeLessThanOrEqual(TOLERANCE);
 });
 

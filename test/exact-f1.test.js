@@ -13,50 +13,44 @@ import { randomPoints } from './random.js';
 const BOUND_2D = 7 / 12;
 const BOUND_3D = 42 / 107;
 const cases = [
-  ['cellular2x2Exact', cpu.exactCellular2D, BOUND_2D],
-  ['cellular2x2x2Exact', cpu.exactCellular3D, BOUND_3D],
-  ['cellular2x2ExactInt', cpu.exactCellular2DInt, BOUND_2D],
-  ['cellular2x2x2ExactInt', cpu.exactCellular3DInt, BOUND_3D],
-  ['cellular2x2x2', cpu.exactCellular3D, BOUND_3D],
-  ['cellular2x2x2Int', cpu.exactCellular3DInt, BOUND_3D],
+  ['cellular2x2Exact', BOUND_2D],
+  ['cellular2x2x2Exact', BOUND_3D],
+  ['cellular2x2ExactInt', BOUND_2D],
+  ['cellular2x2x2ExactInt', BOUND_3D],
+  ['cellular2x2x2', BOUND_3D],
+  ['cellular2x2x2Int', BOUND_3D],
 ];
 
 /** How many of n random points get an F1 other than the brute force's. */
-function wrongF1(variant, exact, jitter, n, seed) {
+function wrongF1(variant, jitter, n, seed) {
   const components = variants[variant].is3D ? 3 : 2;
   const fast = cpu[variant];
   const points = randomPoints(seed, n, components, 0, 1000);
   let wrong = 0;
-  if (components === 2) {
-    for (let i = 0; i < 2 * n; i += 2) {
-      if (fast(points[i], points[i + 1], jitter)[0] !== exact(points[i], points[i + 1], jitter, variant)[0]) wrong++;
-    }
-  } else {
-    for (let i = 0; i < 3 * n; i += 3) {
-      const [x, y, z] = [points[i], points[i + 1], points[i + 2]];
-      if (fast(x, y, z, jitter)[0] !== exact(x, y, z, jitter, variant)[0]) wrong++;
-    }
+  for (let i = 0; i < components * n; i += components) {
+    const p = Array.from(points.subarray(i, i + components));
+    if (fast(p, jitter)[0] !== cpu.bruteForce(variant, p, jitter)[0]) wrong++;
   }
   return wrong;
 }
 
-test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, _, bound) => {
+test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, bound) => {
   expect(variants[variant].defaultJitter).toBe(bound);
 });
 
-describe.each(cases)('%s', (variant, exact, bound) => {
+describe.each(cases)('%s', (variant, bound) => {
   test('F1 is exact on 10^6 random points at the bound', { timeout: 120000 }, () => {
-    const wrong = wrongF1(variant, exact, bound, 1e6, 61);
+    const wrong = wrongF1(variant, bound, 1e6, 61);
     console.log(`${variant}, jitter ${bound.toFixed(4)} (the bound): ${wrong} wrong F1 in 10^6 points`);
     expect(wrong).toBe(0);
   });
 
   test.each([0.25, bound / 2])('F1 is exact on 10^5 random points at jitter %d', { timeout: 60000 }, (jitter) => {
-    expect(wrongF1(variant, exact, jitter, 1e5, 67)).toBe(0);
+    expect(wrongF1(variant, jitter, 1e5, 67)).toBe(0);
   });
 
   test('F1 is wrong at some points at jitter 1, above the bound', { timeout: 60000 }, () => {
-    const wrong = wrongF1(variant, exact, 1, 1e5, 71);
+    const wrong = wrongF1(variant, 1, 1e5, 71);
     console.log(`${variant}, jitter 1: ${wrong} wrong F1 in 10^5 points`);
     expect(wrong).toBeGreaterThan(0);
   });

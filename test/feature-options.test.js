@@ -59,8 +59,8 @@ describe('render() parameters', () => {
 });
 
 test('the CPU reference checks period, seed, metric and octaves too', () => {
-  expect(() => cpu.cellularPeriodic2D(0, 0, 1, { period: [0, 3] })).toThrow(/period must be 2 integers in \[1, 289\]/);
-  expect(() => cpu.cellularPeriodic3D(0, 0, 0, 1, { seed: 17 })).toThrow(/seed must be an integer in \[0, 16\], got 17/);
-  expect(() => cpu.cellularPeriodic2D(0, 0, 1, { metric: 'taxicab' })).toThrow(/unknown metric "taxicab"/);
-  expect(() => cpu.cellularFbm((x) => x, [1, 2], { octaves: 13 })).toThrow(/octaves must be an integer in \[1, 12\], got 13/);
+  expect(() => cpu.cellularPeriodic2D([0, 0], 1, { period: [0, 3] })).toThrow(/period must be 2 integers in \[1, 289\]/);
+  expect(() => cpu.cellularPeriodic3D([0, 0, 0], 1, { seed: 17 })).toThrow(/seed must be an integer in \[0, 16\], got 17/);
+  expect(() => cpu.cellularPeriodic2D([0, 0], 1, { metric: 'taxicab' })).toThrow(/unknown metric "taxicab"/);
+  expect(() => cpu.cellularFbm(([x]) => x, [1, 2], { octaves: 13 })).toThrow(/octaves must be an integer in \[1, 12\], got 13/);
 });

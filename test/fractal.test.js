@@ -25,11 +25,10 @@ function cpuBasis({ variant, output, configurable = false, metric = 'euclidean' 
   const map = mapping[output];
   if (configurable) {
     const options = { period, seed, metric };
-    return variants[variant].is3D
-      ? (x, y, z) => map(cpu.cellularPeriodic3D(x, y, z, jitter, options))
-      : (x, y) => map(cpu.cellularPeriodic2D(x, y, jitter, options));
+    const periodic = cpu[variants[variant].configurable.name];
+    return (p) => map(periodic(p, jitter, options));
   }
-  return variants[variant].is3D ? (x, y, z) => map(cpu[variant](x, y, z, jitter)) : (x, y) => map(cpu[variant](x, y, jitter));
+  return (p) => map(cpu[variant](p, jitter));
 }
 
 function render(options, params) {
@@ -91,7 +90,7 @@ test('fBm lies between its lowest and highest octave, ridged sums in [0, 1]', { 
   // A weighted mean of float32 values can pass its largest term by a few rounding errors of
   // the sum: at most (octaves + 1) float32 ulps, relatively.
   const points = randomPoints(41, 5000, 2, 0, 100);
-  const basis = (x, y) => cpu.cellular2D(x, y, 1)[0];
+  const basis = (q) => cpu.cellular2D(q, 1)[0];
   for (const [octaves, lacunarity, gain] of [[1, 2, 0.5], [5, 2, 0.5], [8, 1.6, 0.8], [12, 2.2, 1.2]]) {
     const slack = (octaves + 1) * 2 ** -24;
     for (let n = 0; n < 5000; n++) {
@@ -99,7 +98,7 @@ test('fBm lies between its lowest and highest octave, ridged sums in [0, 1]', { 
       // The octaves' points, rounded as the sum rounds them.
       const octavePoints = [p.map(f32)];
       while (octavePoints.length < octaves) octavePoints.push(octavePoints.at(-1).map((c) => f32(c * f32(lacunarity))));
-      const values = octavePoints.map((q) => basis(...q));
+      const values = octavePoints.map(basis);
       const fbm = cpu.cellularFbm(basis, p, { octaves, lacunarity, gain });
       expect(fbm).toBeGreaterThanOrEqual(Math.min(...values) * (1 - slack));
       expect(fbm).toBeLessThanOrEqual(Math.max(...values) * (1 + slack));

@@ -40,7 +40,7 @@ export function compare(gl, variant, points, jitter) {
   const maxDelta = Object.fromEntries(floats.map((name) => [name, 0]));
   const cpuResults = [];
   for (let n = 0; n < points.length / components; n++) {
-    const result = cpu[variant](...points.subarray(n * components, (n + 1) * components), jitter);
+    const result = cpu[variant](points.subarray(n * components, (n + 1) * components), jitter);
     cpuResults.push(result);
     floats.forEach((name, f) => {
       maxDelta[name] = Math.max(maxDelta[name], Math.abs(gpu[n * floats.length + f] - pick(result, name)));

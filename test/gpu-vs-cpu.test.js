@@ -33,7 +33,7 @@ describe.each(distanceVariants)('%s on the GPU matches the CPU reference', (vari
     let maxF2 = 0;
     for (let n = 0; n < SIDE * SIDE; n++) {
       const p = points.subarray(n * components, (n + 1) * components);
-      const [f1, f2] = cpu[variant](...p, jitter);
+      const [f1, f2] = cpu[variant](p, jitter);
       maxF1 = Math.max(maxF1, Math.abs(gpu[2 * n] - f1));
       maxF2 = Math.max(maxF2, Math.abs(gpu[2 * n + 1] - f2));
     }

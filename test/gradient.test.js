@@ -41,8 +41,8 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
   test(`F equals ${plain} bit for bit, and the gradients are unit vectors`, () => {
     let worst = 0;
     for (let n = 0; n < count; n++) {
-      const { F, gradF1, gradF2 } = cpu[variant](...point(n), 1);
-      expect(F).toEqual(cpu[plain](...point(n), 1));
+      const { F, gradF1, gradF2 } = cpu[variant](point(n), 1);
+      expect(F).toEqual(cpu[plain](point(n), 1));
       for (const g of [gradF1, gradF2]) worst = Math.max(worst, Math.abs(Math.hypot(...g) - 1));
     }
     // |P - point| / F = 1 up to the (d + 1) u of F's sums and sqrt, and d divisions.
@@ -60,14 +60,14 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
       const { F } = exactEdge(p, 1, 1);
       if (F[0] < F_MIN || F[1] - F[0] <= 2 * H || F[2] - F[1] <= 2 * H) continue;
       used++;
-      const { gradF1, gradF2 } = cpu[variant](...p, 1);
+      const { gradF1, gradF2 } = cpu[variant](p, 1);
       for (let axis = 0; axis < components; axis++) {
         const plus = p.slice();
         const minus = p.slice();
         plus[axis] = f32(p[axis] + H);
         minus[axis] = f32(p[axis] - H);
-        const [f1Plus, f2Plus] = cpu[plain](...plus, 1);
-        const [f1Minus, f2Minus] = cpu[plain](...minus, 1);
+        const [f1Plus, f2Plus] = cpu[plain](plus, 1);
+        const [f1Minus, f2Minus] = cpu[plain](minus, 1);
         const step = plus[axis] - minus[axis];
         worst = Math.max(worst, Math.abs((f1Plus - f1Minus) / step - gradF1[axis]), Math.abs((f2Plus - f2Minus) / step - gradF2[axis]));
       }

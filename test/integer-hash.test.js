@@ -108,7 +108,6 @@ afterAll(() => Object.values(samplers).forEach((s) => s.dispose()));
 describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU reference', (variant) => {
   const { is3D, defaultJitter } = variants[variant];
   const components = is3D ? 3 : 2;
-  const atCell = cpu[`${variant}Cell`];
   const cases = CENTRES.flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
 
   test.each(cases)('around cell %d, jitter %d', (centre, jitter) => {
@@ -122,9 +121,8 @@ describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU re
     let maxF2 = 0;
     for (let n = 0; n < SIDE * SIDE; n++) {
       const at = n * components;
-      const [f1, f2] = is3D
-        ? atCell(cells[at], cells[at + 1], cells[at + 2], fractions[at], fractions[at + 1], fractions[at + 2], jitter)
-        : atCell(cells[at], cells[at + 1], fractions[at], fractions[at + 1], jitter);
+      const cell = Array.from(cells.subarray(at, at + components));
+      const [f1, f2] = cpu[variant]({ cell, fraction: Array.from(fractions.subarray(at, at + components)) }, jitter);
       maxF1 = Math.max(maxF1, Math.abs(gpu[2 * n] - f1));
       maxF2 = Math.max(maxF2, Math.abs(gpu[2 * n + 1] - f2));
     }
@@ -137,7 +135,7 @@ describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU re
 describe.each(integerVariants)('%s', (variant) => {
   const { is3D } = variants[variant];
   const components = is3D ? 3 : 2;
-  const evaluate = (p) => cpu[variant](...p);
+  const evaluate = (p) => cpu[variant](p);
 
   test('does not repeat every 289 cells: most points change when shifted by 289', () => {
     const next = random(17);
@@ -152,14 +150,13 @@ describe.each(integerVariants)('%s', (variant) => {
     expect(same / total).toBeLessThan(0.01);
   });
 
-  test('the plain entry point is the cell entry point at floor(P), fract(P)', () => {
+  test('a point [x, y(, z)] is the point { cell: floor(P), fraction: fract(P) }', () => {
     const next = random(19);
-    const atCell = cpu[`${variant}Cell`];
     for (let n = 0; n < 2000; n++) {
       const p = Array.from({ length: components }, () => Math.fround((next() * 2 - 1) * 1e4));
       const cell = p.map(Math.floor);
       const fraction = p.map((x, axis) => x - cell[axis]);
-      expect(evaluate(p)).toEqual(atCell(...cell, ...fraction));
+      expect(evaluate(p)).toEqual(evaluate({ cell, fraction }));
     }
   });
 });

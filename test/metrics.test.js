@@ -12,7 +12,7 @@ import { randomPoints } from './random.js';
 const COUNT = { 2: 20000, 3: 4000 };
 
 describe.each([2, 3])('%dD search against brute force', (axes) => {
-  const [fast, exact] = axes === 2 ? [cpu.cellularPeriodic2D, cpu.exactCellularPeriodic2D] : [cpu.cellularPeriodic3D, cpu.exactCellularPeriodic3D];
+  const name = axes === 2 ? 'cellularPeriodic2D' : 'cellularPeriodic3D';
   test.each(Object.keys(metrics))('%s', (metric) => {
     const points = randomPoints(axes * 13, COUNT[axes], axes, 0, 200);
     let missF1 = 0;
@@ -21,8 +21,8 @@ describe.each([2, 3])('%dD search against brute force', (axes) => {
     let worstF2 = 0;
     for (let n = 0; n < COUNT[axes]; n++) {
       const p = Array.from(points.subarray(n * axes, (n + 1) * axes));
-      const [f1, f2] = fast(...p, 1, { metric });
-      const [t1, t2] = exact(...p, 1, { metric });
+      const [f1, f2] = cpu[name](p, 1, { metric });
+      const [t1, t2] = cpu.bruteForce(name, p, 1, { metric });
       // The fast search sees a subset of the brute force's points, with the same distances.
       expect(f1).toBeGreaterThanOrEqual(t1);
       expect(f2).toBeGreaterThanOrEqual(t2);
@@ -90,9 +90,9 @@ test('CELLULAR_METRIC does not reach the plain functions', () => {
     for (let x = 0; x < SIZE; x++) {
       const [px, py] = [(x + 0.5) / 8 - 1, (y + 0.5) / 8 - 1];
       const at = (y * SIZE + x) * 4;
-      const [f1, f2] = cpu.cellular2D(px, py);
-      max = Math.max(max, Math.abs(pixels[at] - f1), Math.abs(pixels[at + 1] - f2), Math.abs(pixels[at + 2] - cpu.cellular3D(px, py, 0.25)[0]));
-      expect(pixels[at + 3]).toBe(cpu.cellularPeriodic2D(px, py, 1, { metric: 'manhattan' })[0]);
+      const [f1, f2] = cpu.cellular2D([px, py]);
+      max = Math.max(max, Math.abs(pixels[at] - f1), Math.abs(pixels[at + 1] - f2), Math.abs(pixels[at + 2] - cpu.cellular3D([px, py, 0.25])[0]));
+      expect(pixels[at + 3]).toBe(cpu.cellularPeriodic2D([px, py], 1, { metric: 'manhattan' })[0]);
       if (pixels[at + 3] !== f1) manhattanDiffers++;
     }
   }

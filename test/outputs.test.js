@@ -55,7 +55,7 @@ test.each(pairs)('%s through %s matches the CPU', (variant, output) => {
     for (let x = 0; x < SIDE; x++) {
       const P = [(x + 0.5) * VIEW.scale + VIEW.offset[0], (y + 0.5) * VIEW.scale + VIEW.offset[1]];
       if (variants[variant].is3D) P.push(VIEW.z);
-      const want = mapping[output](cpu[variant](...P, VIEW.jitter));
+      const want = mapping[output](cpu[variant](P, VIEW.jitter));
       max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - want));
     }
   }

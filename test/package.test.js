@@ -52,14 +52,14 @@ test('plain Node ESM imports the root module and the CPU reference', () => {
   const script = `
     import * as root from 'webgl-cellular';
     import { cellular2D, cellular3D } from 'webgl-cellular/cpu';
-    console.log(JSON.stringify({ snippet: root.cellular2D, variants: Object.keys(root.variants), f2: cellular2D(0.3, 7.9), f3: cellular3D(-1.5, 2.25, 300.5, 0.5) }));`;
+    console.log(JSON.stringify({ snippet: root.cellular2D, variants: Object.keys(root.variants), f2: cellular2D([0.3, 7.9]), f3: cellular3D([-1.5, 2.25, 300.5], 0.5) }));`;
   const { status, stdout, stderr } = inProject(process.execPath, ['--input-type=module', '-e', script]);
   expect(status, stderr).toBe(0);
   const result = JSON.parse(stdout);
   expect(result.snippet).toContain('vec2 cellular2D(vec2 P, float jitter)');
   expect(result.variants).toEqual(Object.keys(variants));
-  expect(result.f2).toEqual(cpu.cellular2D(0.3, 7.9));
-  expect(result.f3).toEqual(cpu.cellular3D(-1.5, 2.25, 300.5, 0.5));
+  expect(result.f2).toEqual(cpu.cellular2D([0.3, 7.9]));
+  expect(result.f3).toEqual(cpu.cellular3D([-1.5, 2.25, 300.5], 0.5));
 });
 
 test('npx webgl-cellular works from the tarball, on the CPU reference when gl is absent', () => {

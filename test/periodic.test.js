@@ -3,7 +3,7 @@
 import { afterAll, describe, expect, test } from 'vitest';
 import { createCellularSampler, metrics } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
-import { wrap } from '../src/cpu/periodic.js';
+import { wrap } from '../src/cpu/tiling.js';
 import { webgl2 } from './gl.js';
 import { random, randomPoints } from './random.js';
 
@@ -33,8 +33,7 @@ function sampler(variant, metric) {
   return (samplers[`${variant} ${metric}`] ??= createCellularSampler(webgl2(), { variant, configurable: true, metric }));
 }
 
-const evaluate = (p, jitter, options) =>
-  p.length === 3 ? cpu.cellularPeriodic3D(p[0], p[1], p[2], jitter, options) : cpu.cellularPeriodic2D(p[0], p[1], jitter, options);
+const evaluate = (p, jitter, options) => (p.length === 3 ? cpu.cellularPeriodic3D : cpu.cellularPeriodic2D)(p, jitter, options);
 
 describe.each([
   ['cellular2D', 2, 128],
@@ -132,7 +131,7 @@ test('a period shorter than 289 changes the pattern (the tiling is not the plain
   let differ = 0;
   for (let n = 0; n < 1000; n++) {
     const [x, y] = [next() * 20, next() * 20];
-    if (cpu.cellularPeriodic2D(x, y, 1, { period: [5, 5] })[0] !== cpu.cellularPeriodic2D(x, y, 1)[0]) differ++;
+    if (cpu.cellularPeriodic2D([x, y], 1, { period: [5, 5] })[0] !== cpu.cellularPeriodic2D([x, y], 1)[0]) differ++;
   }
   expect(differ).toBeGreaterThan(900);
 });

@@ -87,12 +87,11 @@ function maxDifference(a, b, shift = [0, 0]) {
 function valueAt(settings, point) {
   const { configurable, metric, fractal } = featuresOf(settings);
   const { period, seed, octaves, lacunarity, gain } = featureParams(settings);
-  const is3D = variants[settings.variant].is3D;
   const F = configurable
-    ? (...p) => (is3D ? cpu.cellularPeriodic3D : cpu.cellularPeriodic2D)(...p, settings.jitter, { period, seed, metric })
-    : (...p) => cpu[settings.variant](...p, settings.jitter);
-  const value = (...p) => OUTPUTS[settings.output](F(...p));
-  if (!fractal) return value(...point);
+    ? (p) => cpu[variants[settings.variant].configurable.name](p, settings.jitter, { period, seed, metric })
+    : (p) => cpu[settings.variant](p, settings.jitter);
+  const value = (p) => OUTPUTS[settings.output](F(p));
+  if (!fractal) return value(point);
   return (fractal === 'fbm' ? cpu.cellularFbm : cpu.cellularRidged)(value, point, { octaves, lacunarity, gain });
 }
 

@@ -13,7 +13,7 @@ const mapping = { F1: ([a]) => a, F2: ([, b]) => b, 'F2-F1': ([a, b]) => b - a, 
 function expected(variant, output, x, y, jitter = variants[variant].defaultJitter) {
   const px = (x + 0.5) * VIEW.scale + VIEW.offset[0];
   const py = (y + 0.5) * VIEW.scale + VIEW.offset[1];
-  const F = variants[variant].is3D ? cpu[variant](px, py, VIEW.z, jitter) : cpu[variant](px, py, jitter);
+  const F = cpu[variant](variants[variant].is3D ? [px, py, VIEW.z] : [px, py], jitter);
   return mapping[output](F);
 }
 

@@ -3,7 +3,7 @@
 import { expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { permute } from '../src/cpu/float32.js';
-import { seededHashX } from '../src/cpu/periodic.js';
+import { seededHashX } from '../src/cpu/tiling.js';
 
 const SEEDS = [...Array(17).keys()];
 
@@ -45,13 +45,13 @@ function field(dimension, seed, offset, jitter = 1) {
   const values = [];
   if (dimension === 2) {
     for (let a = 0; a < 58; a++) {
-      for (let b = 0; b < 58; b++) values.push(cpu.cellularPeriodic2D(a * SPACING + offset[0], b * SPACING + offset[1], jitter, { seed })[0]);
+      for (let b = 0; b < 58; b++) values.push(cpu.cellularPeriodic2D([a * SPACING + offset[0], b * SPACING + offset[1]], jitter, { seed })[0]);
     }
   } else {
     for (let a = 0; a < 16; a++) {
       for (let b = 0; b < 16; b++) {
         for (let c = 0; c < 16; c++) {
-          values.push(cpu.cellularPeriodic3D(a * SPACING + offset[0], b * SPACING + offset[1], c * SPACING + offset[2], jitter, { seed })[0]);
+          values.push(cpu.cellularPeriodic3D([a * SPACING + offset[0], b * SPACING + offset[1], c * SPACING + offset[2]], jitter, { seed })[0]);
         }
       }
     }
@@ -92,7 +92,7 @@ test('why 17 seeds: the hash itself relates rows 17·k apart, as a seed 17 apart
   for (let x = 0; x < 289; x++) expect(permute(x + 17)).toBe((permute(x) + 170) % 289);
   const at = (dy) => {
     const values = [];
-    for (let a = 0; a < 58; a++) for (let b = 0; b < 58; b++) values.push(cpu.cellular2D(a * SPACING + 0.1, b * SPACING + 0.8 + dy)[0]);
+    for (let a = 0; a < 58; a++) for (let b = 0; b < 58; b++) values.push(cpu.cellular2D([a * SPACING + 0.1, b * SPACING + 0.8 + dy])[0]);
     return values;
   };
   const here = at(0);

@@ -14,12 +14,12 @@ test.each([0.25, 0.5, 1])('jitter %d: F1 is never below the smallest z displacem
   const dz = f32(f32(jitter) * f32(f32(f32(3) * f32(1 / 6)) - f32(5 / 12)));
   const floor = f32(Math.sqrt(f32(dz * dz)));
   let lowest = Infinity;
-  for (let n = 0; n < COUNT; n++) lowest = Math.min(lowest, cpu.cellularSlice2D(...point(n), jitter)[0]);
+  for (let n = 0; n < COUNT; n++) lowest = Math.min(lowest, cpu.cellularSlice2D(point(n), jitter)[0]);
   console.log(`cellularSlice2D jitter ${jitter}: lowest F1 over ${COUNT} points ${lowest.toFixed(4)}, bound ${floor.toFixed(4)}`);
   expect(lowest).toBeGreaterThanOrEqual(floor);
   // cellular2D's F1 reaches much closer to 0 on the same points: the displacement is real.
   let plainLowest = Infinity;
-  for (let n = 0; n < COUNT; n++) plainLowest = Math.min(plainLowest, cpu.cellular2D(...point(n), jitter)[0]);
+  for (let n = 0; n < COUNT; n++) plainLowest = Math.min(plainLowest, cpu.cellular2D(point(n), jitter)[0]);
   expect(plainLowest).toBeLessThan(floor / 2);
 });
 
@@ -27,8 +27,8 @@ test('the 3x3 search against brute force (5x5 cells)', () => {
   let missF1 = 0;
   let missF2 = 0;
   for (let n = 0; n < COUNT; n++) {
-    const [f1, f2] = cpu.cellularSlice2D(...point(n));
-    const [t1, t2] = cpu.exactCellular2D(...point(n), 1, 'cellularSlice2D');
+    const [f1, f2] = cpu.cellularSlice2D(point(n));
+    const [t1, t2] = cpu.bruteForce('cellularSlice2D', point(n), 1);
     expect(f1).toBeGreaterThanOrEqual(t1);
     expect(f2).toBeGreaterThanOrEqual(t2);
     if (f1 !== t1) missF1++;
@@ -53,9 +53,9 @@ function ksDistance(a, b) {
 test('F1 is distributed much as in a planar slice of cellular3D, unlike cellular2D (F2 is not)', () => {
   // A planar slice of cellular3D at a random height per point, against the two 2D searches.
   const zs = randomPoints(23, COUNT, 1, 0, 200);
-  const solid = Array.from({ length: COUNT }, (_, n) => cpu.cellular3D(...point(n), zs[n]));
-  const slice = Array.from({ length: COUNT }, (_, n) => cpu.cellularSlice2D(...point(n)));
-  const plain = Array.from({ length: COUNT }, (_, n) => cpu.cellular2D(...point(n)));
+  const solid = Array.from({ length: COUNT }, (_, n) => cpu.cellular3D([...point(n), zs[n]]));
+  const slice = Array.from({ length: COUNT }, (_, n) => cpu.cellularSlice2D(point(n)));
+  const plain = Array.from({ length: COUNT }, (_, n) => cpu.cellular2D(point(n)));
   const mean = (v) => v.reduce((sum, x) => sum + x, 0) / v.length;
   const distances = [0, 1].map((which) => {
     const [a, b, c] = [solid, slice, plain].map((values) => values.map((F) => F[which]));

@@ -68,7 +68,7 @@ test('the ShaderMaterial draws cellular3D F1 as the CPU reference computes it', 
     for (let i = 0; i < width; i++) {
       const x = f32(f32((i + 0.5) / width) * cells);
       const y = f32(f32((j + 0.5) / height) * cells);
-      const expected = Math.round(Math.min(1, cpu.cellular3D(x, y, TIME)[0]) * 255);
+      const expected = Math.round(Math.min(1, cpu.cellular3D([x, y, TIME])[0]) * 255);
       const n = 4 * (j * width + i);
       seen.add(pixels[n]);
       worst = Math.max(worst, Math.abs(pixels[n] - expected), Math.abs(pixels[n + 1] - expected), Math.abs(pixels[n + 2] - expected));

@@ -116,10 +116,10 @@ export const WITH_DISTANCES = Object.freeze(Object.keys(catalogue).filter((name)
 /**
  * The true F1 and F2 of the feature points of `name` at P: the same search over the brute
  * force's block, under the function's options if it takes any.
- * @param {string} name a catalogue function that returns F1 and F2
- * @param {unknown} point
+ * @param {import('../catalogue.js').CellularFunction} name a catalogue function that returns F1 and F2 (any but the edge functions)
+ * @param {number[] | { cell: number[], fraction: number[] }} point [x, y] or [x, y, z] as the function takes it
  * @param {number} [jitter] the function's default jitter if left out
- * @param {object} [options] a configurable function's options
+ * @param {{ period?: number[], seed?: number, metric?: import('../catalogue.js').CellularMetric }} [options] a configurable function's options
  * @returns {[number, number]}
  */
 export function bruteForce(name, point, jitter, options = NO_OPTIONS) {

@@ -14,7 +14,7 @@ import {
   type CellularVariant,
   type FloatTarget,
 } from 'webgl-cellular';
-import { cellular3D as cellular3DOnCpu, exactCellular2D } from 'webgl-cellular/cpu';
+import { cellular3D as cellular3DOnCpu, cellular2DInt as cellular2DIntOnCpu, bruteForce } from 'webgl-cellular/cpu';
 
 const snippet: string = cellular2D;
 const fragment = `#version 300 es\nprecision highp float;\n${snippet}\nout vec4 color;\nvoid main() { color = vec4(cellular2D(gl_FragCoord.xy / 64.0).x); }`;
@@ -44,13 +44,18 @@ function misuse(gl: WebGL2RenderingContext) {
   createCellularRenderer(gl, { variant: 'cellular4D' });
   // @ts-expect-error: offset is a pair
   createCellularRenderer(gl).render({ offset: 3 });
-  // @ts-expect-error: the CPU 3D function needs z
-  cellular3DOnCpu(1, 2);
+  // @ts-expect-error: the CPU 3D function takes P as [x, y, z]
+  cellular3DOnCpu([1, 2]);
+  // @ts-expect-error: an integer cell and its fraction have one entry per axis
+  cellular2DIntOnCpu({ cell: [1, 2], fraction: [0.5] });
+  // @ts-expect-error: not a catalogue function
+  bruteForce('cellular4D', [0.5, 0.5]);
   // @ts-expect-error: points are a Float32Array
   createCellularSampler(gl).sample([0.5, 0.5]);
 }
 
-const [f1, f2]: [number, number] = exactCellular2D(0.5, 0.5, 1, 'cellular2x2');
+const [f1, f2]: [number, number] = bruteForce('cellular2x2', [0.5, 0.5], 1);
+const [g1]: [number, number] = cellular2DIntOnCpu({ cell: [7, -3], fraction: [0.25, 0.5] });
 const error: Error = new CellularError('message');
 
-export { fragment, names, defaultJitter, glslName, draw, sample, misuse, f1, f2, error };
+export { fragment, names, defaultJitter, glslName, draw, sample, misuse, f1, f2, g1, error };
