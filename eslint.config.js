@@ -4,7 +4,7 @@ import js from '@eslint/js';
 import globals from 'globals';
 
 export default [
-  { ignores: ['dist/', 'test/output/', 'playground/dist/', 'bench/results/', '**/node_modules/'] },
+  { ignores: ['dist/', 'src/generated/', 'test/output/', 'playground/dist/', 'bench/results/', '**/node_modules/'] },
   js.configs.recommended,
   {
     languageOptions: {

@@ -1,10 +1,10 @@
 // webgl-cellular: cellular2DCell, cellular2D that also says which cells are nearest.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
-//   cellularCell2D cellular2DCell(vec2 P)                 jitter 1.0
-//   cellularCell2D cellular2DCell(vec2 P, float jitter)   jitter in [0, 1]
+//   cellular2DCellResult cellular2DCell(vec2 P)                 jitter 1.0
+//   cellular2DCellResult cellular2DCell(vec2 P, float jitter)   jitter in [0, 1]
 //
-// Returns a cellularCell2D:
+// Returns a cellular2DCellResult:
 //   F        vec2(F1, F2), equal to cellular2D(P, jitter) bit for bit
 //   nearest  the nearest feature point, in P's coordinates
 //   second   the second-nearest feature point, in P's coordinates
@@ -18,20 +18,20 @@
 #ifndef CELLULAR_2D_CELL_GLSL
 #define CELLULAR_2D_CELL_GLSL
 
-struct cellularCell2D {
+struct cellular2DCellResult {
   vec2 F;
   vec2 nearest;
   vec2 second;
   vec2 value;
 };
 
-cellularCell2D cellular2DCell(vec2 P, float jitter) {
+cellular2DCellResult cellular2DCell(vec2 P, float jitter) {
   vec4 cells;
   vec2 dist = cellular2DNearestCells(P, jitter, cells);
   vec2 Pi = cellularMod289(floor(P));
   float h1 = cellular2DHash(Pi, cells.xy);
   float h2 = cellular2DHash(Pi, cells.zw);
-  cellularCell2D cell;
+  cellular2DCellResult cell;
   cell.F = sqrt(dist);
   cell.nearest = floor(P) + (cells.xy + 0.5 - jitter * cellular2DOffset(h1));
   cell.second = floor(P) + (cells.zw + 0.5 - jitter * cellular2DOffset(h2));
@@ -39,6 +39,6 @@ cellularCell2D cellular2DCell(vec2 P, float jitter) {
   return cell;
 }
 
-cellularCell2D cellular2DCell(vec2 P) { return cellular2DCell(P, 1.0); }
+cellular2DCellResult cellular2DCell(vec2 P) { return cellular2DCell(P, 1.0); }
 
 #endif

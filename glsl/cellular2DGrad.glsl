@@ -1,10 +1,10 @@
 // webgl-cellular: cellular2DGrad, cellular2D with the analytic gradients of F1 and F2.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
-//   cellularGrad2D cellular2DGrad(vec2 P)                 jitter 1.0
-//   cellularGrad2D cellular2DGrad(vec2 P, float jitter)   jitter in [0, 1]
+//   cellular2DGradResult cellular2DGrad(vec2 P)                 jitter 1.0
+//   cellular2DGradResult cellular2DGrad(vec2 P, float jitter)   jitter in [0, 1]
 //
-// Returns a cellularGrad2D:
+// Returns a cellular2DGradResult:
 //   F       vec2(F1, F2), equal to cellular2D(P, jitter) bit for bit
 //   gradF1  the gradient of F1 at P: the unit vector from the nearest point towards P
 //   gradF2  the gradient of F2 at P, likewise from the second-nearest point
@@ -17,18 +17,18 @@
 #ifndef CELLULAR_2D_GRAD_GLSL
 #define CELLULAR_2D_GRAD_GLSL
 
-struct cellularGrad2D {
+struct cellular2DGradResult {
   vec2 F;
   vec2 gradF1;
   vec2 gradF2;
 };
 
-cellularGrad2D cellular2DGrad(vec2 P, float jitter) {
+cellular2DGradResult cellular2DGrad(vec2 P, float jitter) {
   vec4 cells;
   vec2 dist = cellular2DNearestCells(P, jitter, cells);
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
-  cellularGrad2D result;
+  cellular2DGradResult result;
   result.F = sqrt(dist);
   // The same deltas whose squared lengths are F1^2 and F2^2.
   vec2 d1 = cellular2DDelta(Pi, Pf, cells.xy, jitter);
@@ -38,6 +38,6 @@ cellularGrad2D cellular2DGrad(vec2 P, float jitter) {
   return result;
 }
 
-cellularGrad2D cellular2DGrad(vec2 P) { return cellular2DGrad(P, 1.0); }
+cellular2DGradResult cellular2DGrad(vec2 P) { return cellular2DGrad(P, 1.0); }
 
 #endif

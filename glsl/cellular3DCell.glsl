@@ -1,10 +1,10 @@
 // webgl-cellular: cellular3DCell, cellular3D that also says which cubes are nearest.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
-//   cellularCell3D cellular3DCell(vec3 P)                 jitter 1.0
-//   cellularCell3D cellular3DCell(vec3 P, float jitter)   jitter in [0, 1]
+//   cellular3DCellResult cellular3DCell(vec3 P)                 jitter 1.0
+//   cellular3DCellResult cellular3DCell(vec3 P, float jitter)   jitter in [0, 1]
 //
-// Returns a cellularCell3D:
+// Returns a cellular3DCellResult:
 //   F        vec2(F1, F2), equal to cellular3D(P, jitter) bit for bit
 //   nearest  the nearest feature point, in P's coordinates
 //   second   the second-nearest feature point, in P's coordinates
@@ -18,21 +18,21 @@
 #ifndef CELLULAR_3D_CELL_GLSL
 #define CELLULAR_3D_CELL_GLSL
 
-struct cellularCell3D {
+struct cellular3DCellResult {
   vec2 F;
   vec3 nearest;
   vec3 second;
   vec2 value;
 };
 
-cellularCell3D cellular3DCell(vec3 P, float jitter) {
+cellular3DCellResult cellular3DCell(vec3 P, float jitter) {
   vec3 c1;
   vec3 c2;
   vec2 dist = cellular3DNearestCells(P, jitter, c1, c2);
   vec3 Pi = cellularMod289(floor(P));
   float h1 = cellular3DHash(Pi, c1);
   float h2 = cellular3DHash(Pi, c2);
-  cellularCell3D cell;
+  cellular3DCellResult cell;
   cell.F = sqrt(dist);
   cell.nearest = floor(P) + (c1 + 0.5 - jitter * cellular3DOffset(h1));
   cell.second = floor(P) + (c2 + 0.5 - jitter * cellular3DOffset(h2));
@@ -40,6 +40,6 @@ cellularCell3D cellular3DCell(vec3 P, float jitter) {
   return cell;
 }
 
-cellularCell3D cellular3DCell(vec3 P) { return cellular3DCell(P, 1.0); }
+cellular3DCellResult cellular3DCell(vec3 P) { return cellular3DCell(P, 1.0); }
 
 #endif

@@ -1,10 +1,10 @@
 // webgl-cellular: cellular3DGrad, cellular3D with the analytic gradients of F1 and F2.
 // Algorithm: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Written anew here.
 //
-//   cellularGrad3D cellular3DGrad(vec3 P)                 jitter 1.0
-//   cellularGrad3D cellular3DGrad(vec3 P, float jitter)   jitter in [0, 1]
+//   cellular3DGradResult cellular3DGrad(vec3 P)                 jitter 1.0
+//   cellular3DGradResult cellular3DGrad(vec3 P, float jitter)   jitter in [0, 1]
 //
-// Returns a cellularGrad3D:
+// Returns a cellular3DGradResult:
 //   F       vec2(F1, F2), equal to cellular3D(P, jitter) bit for bit
 //   gradF1  the gradient of F1 at P: the unit vector from the nearest point towards P
 //   gradF2  the gradient of F2 at P, likewise from the second-nearest point
@@ -17,19 +17,19 @@
 #ifndef CELLULAR_3D_GRAD_GLSL
 #define CELLULAR_3D_GRAD_GLSL
 
-struct cellularGrad3D {
+struct cellular3DGradResult {
   vec2 F;
   vec3 gradF1;
   vec3 gradF2;
 };
 
-cellularGrad3D cellular3DGrad(vec3 P, float jitter) {
+cellular3DGradResult cellular3DGrad(vec3 P, float jitter) {
   vec3 c1;
   vec3 c2;
   vec2 dist = cellular3DNearestCells(P, jitter, c1, c2);
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
-  cellularGrad3D result;
+  cellular3DGradResult result;
   result.F = sqrt(dist);
   // The same deltas whose squared lengths are F1^2 and F2^2.
   vec3 d1 = cellular3DDelta(Pi, Pc, c1, jitter);
@@ -39,6 +39,6 @@ cellularGrad3D cellular3DGrad(vec3 P, float jitter) {
   return result;
 }
 
-cellularGrad3D cellular3DGrad(vec3 P) { return cellular3DGrad(P, 1.0); }
+cellular3DGradResult cellular3DGrad(vec3 P) { return cellular3DGrad(P, 1.0); }
 
 #endif

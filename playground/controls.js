@@ -1,8 +1,8 @@
 // The control panel (lil-gui), bound to the settings object itself. Functions, outputs,
 // ramps, metrics and fractal sums are listed from the library's tables.
 import GUI from 'lil-gui';
-import { fractals, metrics, outputsOf, ramps, variants } from '../src/index.js';
-import { defaults, limits } from './settings.js';
+import { fractals, metrics, outputsOf, ramps, catalogue } from '../src/index.js';
+import { defaults, drawable, limits } from './settings.js';
 import { MAX_EXPORT_SIDE } from './export-png.js';
 
 /**
@@ -15,11 +15,11 @@ export function createControls(settings, actions) {
 
   const noise = gui.addFolder('Noise');
   noise
-    .add(settings, 'variant', Object.keys(variants))
+    .add(settings, 'variant', drawable)
     .name('function')
     .onChange((variant) => {
       // Each function has its own best jitter (0.8 keeps the 2×2 searches free of seams).
-      settings.jitter = variants[variant].defaultJitter;
+      settings.jitter = catalogue[variant].defaultJitter;
       jitter.updateDisplay();
       showMotion();
       listOutputs();
@@ -44,20 +44,20 @@ export function createControls(settings, actions) {
   motion.add(settings, 'z').step(0.01).name('z').listen();
   motion.add(settings, 'play').name('play');
   number(motion, 'speed', 'speed (z per second)', 0.01);
-  const showMotion = () => motion.show(variants[settings.variant].is3D);
+  const showMotion = () => motion.show((catalogue[settings.variant].dimension === 3));
   showMotion();
 
   // The configurable form of cellular2D and cellular3D: a period per axis, a seed, a metric.
   const pattern = gui.addFolder('Tiling, seed, metric');
   pattern.add(settings, 'configurable').name('configurable');
   pattern.add(settings, 'metric', Object.keys(metrics)).name('metric');
-  number(pattern, 'periodX', 'period x (289: none)', 1);
+  number(pattern, 'periodX', `period x (${limits.periodX[1]}: none)`, 1);
   number(pattern, 'periodY', 'period y', 1);
   const periodZ = number(pattern, 'periodZ', 'period z', 1);
   number(pattern, 'seed', 'seed', 1);
   const showPattern = () => {
-    pattern.show(Boolean(variants[settings.variant].configurable));
-    periodZ.show(variants[settings.variant].is3D);
+    pattern.show(Boolean(catalogue[settings.variant].configurable));
+    periodZ.show((catalogue[settings.variant].dimension === 3));
   };
   showPattern();
 

@@ -2,7 +2,7 @@
 // anything changes. The program is rebuilt only when the function, output, ramp, metric,
 // fractal sum or configurable form changes (they change the GLSL); every other setting is a
 // uniform.
-import { createCellularRenderer, variants } from '../src/index.js';
+import { createCellularRenderer, catalogue } from '../src/index.js';
 import { createControls } from './controls.js';
 import { featureParams, featuresOf } from './features.js';
 import { download, exportPNG } from './export-png.js';
@@ -143,7 +143,7 @@ function start(gl) {
     requestAnimationFrame(frame);
     if (gl.isContextLost()) return;
     resize();
-    if (settings.play && variants[settings.variant].is3D) {
+    if (settings.play && (catalogue[settings.variant].dimension === 3)) {
       settings.z = Math.min(Math.max(settings.z + settings.speed * ((now - last) / 1000), limits.z[0]), limits.z[1]);
       changed();
     }

@@ -1,13 +1,18 @@
 // The playground's settings: one plain object that the controls edit, the view draws and
 // the URL hash stores. Choices come from the library's tables, so new functions, outputs
 // and ramps appear here by themselves.
-import { fractals, metrics, outputs, outputsOf, ramps, variants } from '../src/index.js';
+import { fractals, metrics, outputs, outputsOf, ramps, catalogue, limits as libraryLimits, defaults as libraryDefaults } from '../src/index.js';
+
+/** The functions the panel offers: every catalogue function but the configurable counterparts, which the tiling folder reaches. */
+export const drawable = Object.keys(catalogue).filter((name) => catalogue[name].role !== 'configurable');
+
+const range = ({ min, max }) => [min, max];
 
 /** The view a fresh page shows. */
 export const defaults = Object.freeze({
   variant: 'cellular2D',
   output: 'F1',
-  jitter: variants.cellular2D.defaultJitter,
+  jitter: catalogue.cellular2D.defaultJitter,
   cell: 48, // CSS pixels per noise unit (one cell)
   x: 0, // noise coordinates of the canvas centre
   y: 0,
@@ -20,19 +25,19 @@ export const defaults = Object.freeze({
   resolution: 1, // canvas pixels per device pixel
   configurable: false, // cellular2D and cellular3D only: their tiling, seeded, metric form
   metric: 'euclidean',
-  periodX: 289, // 289: untiled
-  periodY: 289,
-  periodZ: 289,
-  seed: 0,
+  periodX: libraryDefaults.period, // the hash's own period: untiled
+  periodY: libraryDefaults.period,
+  periodZ: libraryDefaults.period,
+  seed: libraryDefaults.seed,
   fractal: 'none',
-  octaves: 4,
-  lacunarity: 2,
-  gain: 0.5,
+  octaves: libraryDefaults.octaves,
+  lacunarity: libraryDefaults.lacunarity,
+  gain: libraryDefaults.gain,
 });
 
 /** The allowed range of each number: [min, max]. */
 export const limits = Object.freeze({
-  jitter: [0, 1],
+  jitter: range(libraryLimits.jitter),
   cell: [4, 512],
   x: [-1e6, 1e6],
   y: [-1e6, 1e6],
@@ -40,11 +45,11 @@ export const limits = Object.freeze({
   speed: [-4, 4],
   contrast: [0, 8],
   resolution: [0.125, 2],
-  periodX: [1, 289],
-  periodY: [1, 289],
-  periodZ: [1, 289],
-  seed: [0, 16],
-  octaves: [1, 12],
+  periodX: range(libraryLimits.period),
+  periodY: range(libraryLimits.period),
+  periodZ: range(libraryLimits.period),
+  seed: range(libraryLimits.seed),
+  octaves: range(libraryLimits.octaves),
   lacunarity: [1, 4],
   gain: [0.05, 1.5],
 });
@@ -58,7 +63,7 @@ export function clampToLimits(settings) {
   for (const key of integers) settings[key] = Math.round(settings[key]);
 }
 
-const choices = { variant: variants, output: outputs, ramp: ramps, metric: metrics, fractal: { none: null, ...fractals } };
+const choices = { variant: Object.fromEntries(drawable.map((name) => [name, name])), output: outputs, ramp: ramps, metric: metrics, fractal: { none: null, ...fractals } };
 
 /** The settings a hash such as "#variant=cellular3D&z=2" describes; what it lacks or gets wrong is left at the default. */
 export function settingsFromHash(hash) {
@@ -72,7 +77,7 @@ export function settingsFromHash(hash) {
     else ignored.push(key);
   }
   // A link that names another function but no jitter gets that function's own default.
-  if (!given.has('jitter')) settings.jitter = variants[settings.variant].defaultJitter;
+  if (!given.has('jitter')) settings.jitter = catalogue[settings.variant].defaultJitter;
   if (!outputsOf(settings.variant).includes(settings.output)) {
     if (given.has('output')) ignored.push('output');
     settings.output = outputsOf(settings.variant)[0];

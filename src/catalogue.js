@@ -118,3 +118,4 @@ export const pointCount = (/** @type {CellularFunction} */ name) => {
   const { block, dimension } = catalogue[name];
   return (block.to - block.from + 1) ** dimension;
 };
+

@@ -87,3 +87,15 @@ export function checkWebGL2(gl) {
   }
   if (gl.isContextLost()) throw new CellularError('the WebGL2 context is lost; wait for "webglcontextrestored" and create the program again');
 }
+
+/**
+ * Throws unless `value` is an integer in the closed range.
+ * @param {unknown} value
+ * @param {string} what
+ * @param {{ min: number, max: number }} range
+ */
+export function checkInteger(value, what, { min, max }) {
+  if (!Number.isInteger(value) || value < min || value > max) {
+    throw new CellularError(`${what} must be an integer in [${min}, ${max}], got ${describe(value)}`);
+  }
+}

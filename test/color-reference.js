@@ -1,7 +1,7 @@
 // The colour stage on the CPU, for comparing pictures with the reference: the tone and the
 // ramps of glsl/program/, in float32. The ramps' stops are read from their GLSL, so the
 // colours have one source; the arithmetic mirrors tone.glsl and ramp-stops.glsl.
-import { programTemplates } from '../src/generated/glsl.js';
+import { programTemplates } from '../src/generated/program.js';
 import { ramps } from '../src/ramps.js';
 
 const f32 = Math.fround;

@@ -3,7 +3,9 @@
 import { existsSync, statSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import { variants, outputs, results } from '../variants.js';
+import { catalogue } from '../catalogue.js';
+import { outputs, results } from '../results.js';
+import { limits } from '../limits.js';
 
 export class UsageError extends Error {}
 
@@ -35,15 +37,15 @@ optional npm package "gl", on an X display such as xvfb-run's) when it can, else
 CPU reference, which gives the same values; stderr says which was used.
 
 Options:
-  -f, --function NAME   ${list(variants)} (default cellular2D)
+  -f, --function NAME   ${list(catalogue)} (default cellular2D)
       --output NAME     what each pixel shows: ${list(outputs)} (default F1)
   -s, --size N | WxH    image size in pixels, up to ${MAX_SIDE} a side (default 512)
       --scale S         noise units per pixel, a number or a fraction (default 1/64)
       --offset X,Y      noise coordinate of the lower-left corner (default 0,0)
       --jitter J        feature point jitter in [0, 1] (default: the function's own)
   -z, --z Z             z coordinate of the 3D functions (default 0)
-      --seed N          which independent pattern, an integer in [0, 16]
-      --period N[,N,N]  tile every N cells, integers in [1, 289], one or one per axis
+      --seed N          which independent pattern, an integer in [${limits.seed.min}, ${limits.seed.max}]
+      --period N[,N,N]  tile every N cells, integers in [${limits.period.min}, ${limits.period.max}], one or one per axis
                         (--seed and --period: for functions with a configurable form)
       --range MIN,MAX   values shown from black to white, clamped (default 0,1)
       --depth 8|16      bits per pixel (default 8)
@@ -70,7 +72,7 @@ function list(text, flag, counts, read = number) {
   return values;
 }
 
-function integer(text, flag, min, max) {
+function integer(text, flag, { min, max }) {
   const value = number(text, flag);
   if (!Number.isInteger(value) || value < min || value > max) throw new UsageError(`--${flag} must be an integer in [${min}, ${max}], got "${text}"`);
   return value;
@@ -79,7 +81,7 @@ function integer(text, flag, min, max) {
 function size(text) {
   const sides = text.toLowerCase().split('x');
   if (sides.length > 2) throw new UsageError(`--size is N or WxH, got "${text}"`);
-  const [width, height = width] = sides.map((side) => integer(side, 'size', 1, MAX_SIDE));
+  const [width, height = width] = sides.map((side) => integer(side, 'size', { min: 1, max: MAX_SIDE }));
   return { width, height };
 }
 
@@ -91,7 +93,7 @@ function choice(text, table, flag) {
 /** The output mapping, if it can read what the function returns. */
 function outputMapping(text, variant) {
   choice(text, outputs, 'output');
-  const { returns } = variants[variant];
+  const { returns } = catalogue[variant];
   if (!results[returns].outputs.includes(text)) {
     throw new UsageError(`--output "${text}" cannot show ${variant} (it returns ${returns}); use one of ${results[returns].outputs.join(', ')}`);
   }
@@ -99,26 +101,27 @@ function outputMapping(text, variant) {
 }
 
 /**
- * Seed and period belong to the functions whose variants entry names a `configurable`
- * counterpart (cellular2D has cellularPeriodic2D, say); the bake then draws that one.
+ * Seed and period belong to the configurable functions and to those whose catalogue entry
+ * names a `configurable` counterpart (cellular2D has cellularPeriodic2D); the bake then draws that one.
  */
 function requireConfigurable(variant, flag) {
-  if (variants[variant].configurable) return;
-  const takers = Object.keys(variants).filter((name) => variants[name].configurable);
+  const tiles = (name) => catalogue[name].configurable !== null || catalogue[name].role === 'configurable';
+  if (tiles(variant)) return;
+  const takers = Object.keys(catalogue).filter(tiles);
   throw new UsageError(`${variant} takes no --${flag}; ${takers.length ? `functions that do: ${takers.join(', ')}` : 'no function in this version does'}`);
 }
 
 /** A period per axis from "N" (every axis) or one number per axis. */
 function period(text, variant) {
   requireConfigurable(variant, 'period');
-  const axes = variants[variant].is3D ? 3 : 2;
-  const values = list(text, 'period', [1, axes], (part) => integer(part, 'period', 1, 289));
+  const axes = catalogue[variant].dimension;
+  const values = list(text, 'period', [1, axes], (part) => integer(part, 'period', limits.period));
   return values.length === 1 ? Array(axes).fill(values[0]) : values;
 }
 
 function seed(text, variant) {
   requireConfigurable(variant, 'seed');
-  return integer(text, 'seed', 0, 16);
+  return integer(text, 'seed', limits.seed);
 }
 
 /** { seed, period } as given (either may be absent), or null when neither is. */
@@ -167,13 +170,13 @@ export function parseArguments(argv) {
   const { values, positionals } = parsed;
   if (values.help) return { help: true };
 
-  const variant = choice(values.function, variants, 'function');
+  const variant = choice(values.function, catalogue, 'function');
   const [low, high] = list(values.range, 'range', [2]);
   if (!(low < high)) throw new UsageError(`--range needs MIN < MAX, got "${values.range}"`);
   const scale = number(values.scale, 'scale');
   if (!(scale > 0)) throw new UsageError(`--scale must be positive, got "${values.scale}"`);
-  const jitter = values.jitter === undefined ? variants[variant].defaultJitter : number(values.jitter, 'jitter');
-  if (!(jitter >= 0 && jitter <= 1)) throw new UsageError(`--jitter must be in [0, 1], got "${values.jitter}"`);
+  const jitter = values.jitter === undefined ? catalogue[variant].defaultJitter : number(values.jitter, 'jitter');
+  if (!(jitter >= limits.jitter.min && jitter <= limits.jitter.max)) throw new UsageError(`--jitter must be in [${limits.jitter.min}, ${limits.jitter.max}], got "${values.jitter}"`);
   if (values.depth !== '8' && values.depth !== '16') throw new UsageError(`--depth must be 8 or 16, got "${values.depth}"`);
 
   return {

@@ -1,6 +1,6 @@
 // The bake command's CPU path: the float32 reference, at the same points as the GPU.
 import * as cpu from '../cpu/index.js';
-import { variants } from '../variants.js';
+import { catalogue } from '../catalogue.js';
 
 const f32 = Math.fround;
 
@@ -9,12 +9,12 @@ const f32 = Math.fround;
  *   configurable: the seed and period of the function's configurable form, or null for the plain one
  */
 export function createCpuBackend({ variant, output, width, scale, jitter, z, configurable }) {
-  const reference = cpu[configurable ? variants[variant].configurable.name : variant];
+  const reference = cpu[configurable ? catalogue[variant].configurable : variant];
   // The configurable form takes its settings after the point and the jitter.
   const cellular = configurable ? (...point) => reference(...point, configurable) : reference;
   const map = cpu.outputs[output];
   if (typeof reference !== 'function' || !map) throw new Error(`the CPU reference has no ${variant} ${output} yet; run it through headless-gl`);
-  const is3D = variants[variant].is3D;
+  const is3D = catalogue[variant].dimension === 3;
   const step = f32(scale);
   return {
     name: 'the CPU reference',

@@ -1,6 +1,7 @@
 // The bake command's GPU path: headless-gl (the optional package "gl"), drawing strips
 // into a float target with the library's own renderer.
 import { createCellularRenderer } from '../webgl/renderer.js';
+import { catalogue } from '../catalogue.js';
 import { createFloatTarget } from '../webgl/float-target.js';
 import { strips } from './bake.js';
 
@@ -28,12 +29,12 @@ export async function openHeadlessGL() {
 
 /**
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant: any, output: any, width: number, height: number, scale: number, offset: number[], jitter: number, z: number, configurable: object | null }} options
+ * @param {{ variant: import('../catalogue.js').CellularFunction, output: import('../results.js').CellularOutput, width: number, height: number, scale: number, offset: number[], jitter: number, z: number, configurable: object | null }} options
  *   configurable: the seed and period of the function's configurable form, or null for the plain one
  */
 export function createGLBackend(gl, options) {
   const { variant, output, width, scale, jitter, z, configurable } = options;
-  const renderer = createCellularRenderer(gl, { variant, output, ...(configurable && { configurable: true }) });
+  const renderer = createCellularRenderer(gl, { variant, output, configurable: configurable !== null && catalogue[variant].configurable !== null });
   const target = createFloatTarget(gl, width, strips(options)[0].rows);
   return {
     name: `headless-gl (${gl.getParameter(gl.RENDERER)})`,

@@ -22,7 +22,7 @@ function shade([gx, gy]) {
 /**
  * Each output mapping of the WebGL2 helpers, by the same name, as a function of what the
  * CPU reference returns; `results` in the root module says which mapping reads which function.
- * @type {Readonly<Record<import('../variants.js').CellularOutput, (result: CellularResult) => number>>}
+ * @type {Readonly<Record<import('../results.js').CellularOutput, (result: CellularResult) => number>>}
  */
 export const outputs = Object.freeze({
   F1: (result) => distances(result)[0],

@@ -1,52 +1,57 @@
 // The compile-time features (configurable counterpart, metric, fractal sum) and the
 // per-draw parameters they bring (period, seed, octaves, lacunarity, gain): checked before
 // any GL call, each refused where the program has no use for it.
-import { CellularError, checkChoice, checkPositive } from '../checks.js';
-import { variants, metrics, fractals } from '../variants.js';
-import { FRACTAL_DEFAULTS, MAX_OCTAVES } from '../cpu/fractal.js';
+import { CellularError, checkChoice, checkInteger, checkPositive } from '../checks.js';
+import { catalogue, metrics, fractals } from '../catalogue.js';
+import { defaults, limits } from '../limits.js';
+import { drawnFunction } from './sources.js';
 
-const UNTILED = 289;
-// The hash is linear modulo 17, so it holds 17 mutually uncorrelated seeds (cellularPeriodic2D.glsl).
-const SEEDS = 17;
-
-/** Checks the features of a program for `variant`; returns them with defaults filled in. */
-export function checkFeatures(variant, { configurable = false, metric = 'euclidean', fractal = null }) {
+/**
+ * Checks the features of a program for `variant`; returns them with defaults filled in.
+ * @param {import('../catalogue.js').CellularFunction} variant
+ * @param {import('./sources.js').ProgramFeatures} features
+ */
+export function checkFeatures(variant, { configurable = false, metric = defaults.metric, fractal = null }) {
   if (typeof configurable !== 'boolean') throw new CellularError(`configurable must be true or false, got ${configurable}`);
-  if (configurable && !variants[variant].configurable) {
-    const which = Object.keys(variants).filter((name) => variants[name].configurable);
+  if (configurable && !catalogue[variant].configurable) {
+    const which = Object.keys(catalogue).filter((name) => catalogue[name].configurable);
     throw new CellularError(`${variant} has no configurable counterpart; ${which.join(' and ')} have`);
   }
   checkChoice(metric, metrics, 'metric');
-  if (metric !== 'euclidean' && !configurable) throw new CellularError(`metric "${metric}" needs configurable: true`);
+  const takesMetric = catalogue[drawnFunction(variant, configurable)].role === 'configurable';
+  if (metric !== defaults.metric && !takesMetric) throw new CellularError(`metric "${metric}" needs configurable: true`);
   if (fractal !== null) checkChoice(fractal, fractals, 'fractal');
   return { configurable, metric, fractal };
 }
 
-/** The parameter names a program with these features accepts per draw. */
-export function parameterNames({ configurable, fractal }) {
-  return [...(configurable ? ['period', 'seed'] : []), ...(fractal ? ['octaves', 'lacunarity', 'gain'] : [])];
+/**
+ * The parameter names a program with these features accepts per draw.
+ * @param {import('../catalogue.js').CellularFunction} variant
+ * @param {{ configurable: boolean, fractal: string | null }} features
+ */
+export function parameterNames(variant, { configurable, fractal }) {
+  const tiled = catalogue[drawnFunction(variant, configurable)].role === 'configurable';
+  return [...(tiled ? ['period', 'seed'] : []), ...(fractal ? ['octaves', 'lacunarity', 'gain'] : [])];
 }
 
-function checkInteger(value, what, min, max) {
-  if (!Number.isInteger(value) || value < min || value > max) {
-    throw new CellularError(`${what} must be an integer in [${min}, ${max}], got ${JSON.stringify(value)}`);
+/**
+ * Checks the per-draw parameters; returns the uniform values, defaults filled in.
+ * @param {Record<string, unknown>} params
+ * @param {2 | 3} dimension
+ */
+export function checkParameters(params, dimension) {
+  const untiled = limits.period.max;
+  const { period = Array(dimension).fill(untiled), seed = defaults.seed, ...fractal } = params;
+  if (!Array.isArray(period) || period.length !== dimension) {
+    throw new CellularError(`period must be ${dimension} integers in [${limits.period.min}, ${limits.period.max}], got ${JSON.stringify(period)}`);
   }
-}
-
-/** Checks the per-draw parameters; returns the uniform values, defaults filled in. */
-export function checkParameters(params, is3D) {
-  const axes = is3D ? 3 : 2;
-  const { period = Array(axes).fill(UNTILED), seed = 0, ...fractal } = params;
-  if (!Array.isArray(period) || period.length !== axes) {
-    throw new CellularError(`period must be ${axes} integers in [1, ${UNTILED}], got ${JSON.stringify(period)}`);
-  }
-  period.forEach((p, axis) => checkInteger(p, `period[${axis}]`, 1, UNTILED));
-  checkInteger(seed, 'seed', 0, SEEDS - 1);
-  const { octaves, lacunarity, gain } = { ...FRACTAL_DEFAULTS, ...fractal };
-  checkInteger(octaves, 'octaves', 1, MAX_OCTAVES);
+  period.forEach((p, axis) => checkInteger(p, `period[${axis}]`, limits.period));
+  checkInteger(seed, 'seed', limits.seed);
+  const { octaves, lacunarity, gain } = { octaves: defaults.octaves, lacunarity: defaults.lacunarity, gain: defaults.gain, ...fractal };
+  checkInteger(octaves, 'octaves', limits.octaves);
   checkPositive(lacunarity, 'lacunarity');
   checkPositive(gain, 'gain');
-  return { period: [...period, UNTILED].slice(0, 3), seed, octaves, lacunarity, gain };
+  return { period: [...period, untiled].slice(0, 3), seed, octaves, lacunarity, gain };
 }
 
 /** The uniform locations of the parameters in `program`. */

@@ -1,7 +1,9 @@
 // A ready program that draws one cellular function through one output mapping, to the
 // canvas or to a float target, with scale, offset, jitter and z as uniforms.
 import { CellularError, checkChoice, checkKeys, checkNumber, checkPositive, checkWebGL2 } from '../checks.js';
-import { variants, outputs, results } from '../variants.js';
+import { catalogue } from '../catalogue.js';
+import { outputs, results } from '../results.js';
+import { limits } from '../limits.js';
 import { ramps } from '../ramps.js';
 import { createProgramFromSources } from './program.js';
 import { renderProgramSources } from './sources.js';
@@ -26,8 +28,8 @@ import { checkFeatures, checkParameters, parameterLocations, parameterNames, set
 
 /**
  * @typedef {object} CellularRenderer
- * @property {import('../variants.js').CellularVariant} variant
- * @property {import('../variants.js').CellularOutput} output
+ * @property {import('../catalogue.js').CellularFunction} variant
+ * @property {import('../results.js').CellularOutput} output
  * @property {import('../ramps.js').CellularRamp | null} ramp the colour ramp; null: the raw value as grey
  * @property {WebGLProgram} program
  * @property {(params?: RenderParams) => void} render draws one full-screen triangle
@@ -43,7 +45,7 @@ const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'contrast', 'invert', 'ta
  * cellularPeriodic3D: period and seed per draw, `metric` at compile time); `fractal` draws
  * a sum of octaves of the output ('fbm' or 'ridged').
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../variants.js').CellularVariant, output?: import('../variants.js').CellularOutput,
+ * @param {{ variant?: import('../catalogue.js').CellularFunction, output?: import('../results.js').CellularOutput,
  *   ramp?: import('../ramps.js').CellularRamp | null } & import('./sources.js').ProgramFeatures} [options]
  * @returns {CellularRenderer}
  */
@@ -51,15 +53,15 @@ export function createCellularRenderer(gl, options = {}) {
   checkWebGL2(gl);
   checkKeys(options, ['variant', 'output', 'ramp', 'configurable', 'metric', 'fractal'], 'createCellularRenderer');
   const { variant = 'cellular2D', output = 'F1', ramp = null, ...requested } = options;
-  checkChoice(variant, variants, 'variant');
+  checkChoice(variant, catalogue, 'variant');
   checkChoice(output, outputs, 'output');
-  const { returns } = variants[variant];
+  const { returns, dimension, defaultJitter } = catalogue[variant];
   if (!results[returns].outputs.includes(output)) {
     throw new CellularError(`output "${output}" cannot show ${variant} (it returns ${returns}); use one of ${results[returns].outputs.join(', ')}`);
   }
   if (ramp !== null) checkChoice(ramp, ramps, 'ramp');
   const features = checkFeatures(variant, requested);
-  const renderKeys = [...RENDER_KEYS, ...parameterNames(features)];
+  const renderKeys = [...RENDER_KEYS, ...parameterNames(variant, features)];
 
   const program = createProgramFromSources(gl, renderProgramSources(variant, output, ramp, features));
   const parameters = parameterLocations(gl, program);
@@ -76,13 +78,13 @@ export function createCellularRenderer(gl, options = {}) {
     render(params = {}) {
       if (disposed) throw new CellularError(`render() on the disposed renderer "${variant} ${output}"`);
       checkKeys(params, renderKeys, 'render');
-      const { scale = 1 / 64, offset = [0, 0], jitter = variants[variant].defaultJitter, z = 0, contrast = 1, invert = false, target = null, ...rest } = params;
-      const values = checkParameters(rest, variants[variant].is3D);
+      const { scale = 1 / 64, offset = [0, 0], jitter = defaultJitter, z = 0, contrast = 1, invert = false, target = null, ...rest } = params;
+      const values = checkParameters(rest, dimension);
       checkPositive(scale, 'scale');
       if (!Array.isArray(offset) || offset.length !== 2) throw new CellularError(`offset must be [x, y], got ${JSON.stringify(offset)}`);
       checkNumber(offset[0], 'offset[0]');
       checkNumber(offset[1], 'offset[1]');
-      checkNumber(jitter, 'jitter', 0, 1);
+      checkNumber(jitter, 'jitter', limits.jitter.min, limits.jitter.max);
       checkNumber(z, 'z');
       checkNumber(contrast, 'contrast', 0);
       if (typeof invert !== 'boolean') throw new CellularError(`invert must be true or false, got ${JSON.stringify(invert)}`);

@@ -1,7 +1,9 @@
 // Evaluates a cellular function on the GPU at points given as floats, bit for bit the same
 // inputs the CPU reference gets: the way to compare the two, or to sample the noise anywhere.
 import { CellularError, checkChoice, checkKeys, checkNumber, checkWebGL2 } from '../checks.js';
-import { variants, results } from '../variants.js';
+import { catalogue, takesCells } from '../catalogue.js';
+import { results } from '../results.js';
+import { limits } from '../limits.js';
 import { createProgramFromSources } from './program.js';
 import { sampleProgramSources } from './sources.js';
 import { createFloatTarget } from './float-target.js';
@@ -11,7 +13,7 @@ const ROW = 1024;
 
 /**
  * @typedef {object} CellularSampler
- * @property {import('../variants.js').CellularVariant} variant
+ * @property {import('../catalogue.js').CellularFunction} variant
  * @property {boolean} cells whether sample() takes integer cells and fractions
  * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array, period?: number[], seed?: number }) => Float32Array} sample
  *   points as x, y (2D) or x, y, z (3D) triples, or, for a sampler made with `cells: true`,
@@ -25,7 +27,7 @@ const ROW = 1024;
 /**
  * Builds a program that evaluates one cellular function at arbitrary points.
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../variants.js').CellularVariant, cells?: boolean, configurable?: boolean, metric?: import('../variants.js').CellularMetric }} [options]
+ * @param {{ variant?: import('../catalogue.js').CellularFunction, cells?: boolean, configurable?: boolean, metric?: import('../catalogue.js').CellularMetric }} [options]
  *   cells: call the (ivecN cell, vecN fraction) entry point of an integer-hash variant;
  *   configurable: evaluate the variant's configurable counterpart (period and seed per call,
  *   `metric` at compile time), as createCellularRenderer does
@@ -35,16 +37,16 @@ export function createCellularSampler(gl, options = {}) {
   checkWebGL2(gl);
   checkKeys(options, ['variant', 'cells', 'configurable', 'metric'], 'createCellularSampler');
   const { variant = 'cellular2D', cells = false, ...requested } = options;
-  checkChoice(variant, variants, 'variant');
+  checkChoice(variant, catalogue, 'variant');
   if (typeof cells !== 'boolean') throw new CellularError(`cells must be true or false, got ${String(cells)}`);
-  if (cells && !variants[variant].integerHash) {
-    const integer = Object.keys(variants).filter((name) => variants[name].integerHash);
+  if (cells && !takesCells(variant)) {
+    const integer = Object.keys(catalogue).filter(takesCells);
     throw new CellularError(`variant "${variant}" takes no integer cell; cells: true needs one of ${integer.join(', ')}`);
   }
   const features = checkFeatures(variant, requested);
-  const sampleKeys = ['jitter', ...(cells ? ['cells'] : []), ...parameterNames(features)];
-  const components = variants[variant].is3D ? 3 : 2;
-  const { floats } = results[variants[variant].returns];
+  const sampleKeys = ['jitter', ...(cells ? ['cells'] : []), ...parameterNames(variant, features)];
+  const { dimension: components, defaultJitter, returns } = catalogue[variant];
+  const { floats } = results[returns];
   const stride = floats.length;
   const parts = Math.ceil(stride / 4); // one draw writes four floats of each result
 
@@ -81,9 +83,9 @@ export function createCellularSampler(gl, options = {}) {
     sample(points, sampleOptions = {}) {
       if (disposed) throw new CellularError(`sample() on the disposed sampler "${variant}"`);
       checkKeys(sampleOptions, sampleKeys, 'sample');
-      const { jitter = variants[variant].defaultJitter, period, seed } = sampleOptions;
-      const values = checkParameters({ period, seed }, variants[variant].is3D);
-      checkNumber(jitter, 'jitter', 0, 1);
+      const { jitter = defaultJitter, period, seed } = sampleOptions;
+      const values = checkParameters({ period, seed }, components);
+      checkNumber(jitter, 'jitter', limits.jitter.min, limits.jitter.max);
       if (!(points instanceof Float32Array) || points.length === 0 || points.length % components !== 0) {
         throw new CellularError(`points must be a non-empty Float32Array of ${components === 2 ? 'x, y pairs' : 'x, y, z triples'}`);
       }

@@ -1,10 +1,15 @@
-// Assembles the complete GLSL ES 3.00 sources of the helpers' programs from glsl/.
-import { programTemplates } from '../generated/glsl.js';
-import { variants, outputs, metrics, fractals } from '../variants.js';
+// Assembles the complete GLSL ES 3.00 sources of the helpers' programs: the function's
+// snippet, the output mapping and result packing written from src/results.js, and the
+// program templates of glsl/program/.
+import * as snippets from '../generated/glsl.js';
+import { programTemplates } from '../generated/program.js';
+import { catalogue, metrics, fractals } from '../catalogue.js';
+import { results, outputs, glslFloat } from '../results.js';
+import { defaults, limits } from '../limits.js';
 import { ramps } from '../ramps.js';
-import { FRACTAL_DEFAULTS } from '../cpu/fractal.js';
 
-const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
+/** The first lines of every program the helpers build. */
+export const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
 
 /** The full-screen triangle's vertex shader. */
 export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
@@ -13,38 +18,72 @@ export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
  * @typedef {object} ProgramFeatures
  * @property {boolean} [configurable=false] draw the variant's configurable counterpart
  *   (period and seed as uniforms, the metric at compile time)
- * @property {import('../variants.js').CellularMetric} [metric='euclidean']
- * @property {import('../variants.js').CellularFractal | null} [fractal=null]
+ * @property {import('../catalogue.js').CellularMetric} [metric='euclidean']
+ * @property {import('../catalogue.js').CellularFractal | null} [fractal=null]
  */
 
 /** Where a program finds the per-draw parameters: the uniforms of glsl/program/parameters.glsl. */
 const UNIFORMS = { period: 'u_period', seed: 'u_seed', octaves: 'u_octaves', lacunarity: 'u_lacunarity', gain: 'u_gain' };
 
 /**
+ * The catalogue function a program calls: the variant, or with `configurable` its counterpart.
+ * @param {import('../catalogue.js').CellularFunction} variant
+ * @param {boolean} configurable
+ * @returns {import('../catalogue.js').CellularFunction}
+ */
+export const drawnFunction = (variant, configurable) => (configurable ? catalogue[variant].configurable : variant);
+
+/**
  * The function's source (under its metric) and the defines CELLULAR_FUNCTION(P, jitter),
  * CELLULAR_3D and CELLULAR_CELLS (the sampler's integer-cell entry point). `values` holds the
  * GLSL of the period (a vec3) and the seed.
  */
-function functionLines(variant, { configurable = false, metric = 'euclidean', cells = false }, values) {
-  const { source, is3D, configurable: counterpart } = variants[variant];
-  const dimension = [...(is3D ? ['#define CELLULAR_3D'] : []), ...(cells ? ['#define CELLULAR_CELLS'] : [])];
-  if (!configurable) return [HEADER + source, `#define CELLULAR_FUNCTION ${variant}`, ...dimension];
-  const period = is3D ? values.period : `${values.period}.xy`;
-  return [
-    `${HEADER}#define CELLULAR_METRIC ${metrics[metric]}\n${counterpart.source}`,
-    `#define CELLULAR_FUNCTION(P, jitter) ${counterpart.name}(P, ${period}, ${values.seed}, jitter)`,
-    ...dimension,
-  ];
+function functionLines(variant, { configurable = false, metric = defaults.metric, cells = false }, values) {
+  const name = drawnFunction(variant, configurable);
+  const { dimension, role } = catalogue[name];
+  const lines = [HEADER];
+  if (role === 'configurable') {
+    const period = dimension === 3 ? values.period : `${values.period}.xy`;
+    lines.push(`#define CELLULAR_METRIC ${metrics[metric]}`, snippets[name], `#define CELLULAR_FUNCTION(P, jitter) ${name}(P, ${period}, ${values.seed}, jitter)`);
+  } else {
+    lines.push(snippets[name], `#define CELLULAR_FUNCTION ${name}`);
+  }
+  if (dimension === 3) lines.push('#define CELLULAR_3D');
+  if (cells) lines.push('#define CELLULAR_CELLS');
+  return lines;
+}
+
+/** The GLSL function of each output mapping that reads the result type `type`. */
+function outputLines(type) {
+  const lines = results[type].outputs.includes('shaded') ? [programTemplates['shade.glsl']] : [];
+  for (const name of results[type].outputs) {
+    const { glslName, reads, glsl } = outputs[name];
+    lines.push(`float ${glslName}(${type} r) { return ${glsl(...reads.map((f) => glslFloat(type, f)))}; }`);
+  }
+  return lines;
+}
+
+/** cellularPart(result, part): floats 4·part to 4·part + 3 of the result's layout, padded with 0. */
+function packingLines(type) {
+  const floats = results[type].floats.map((f) => glslFloat(type, f));
+  const padded = [...floats, ...Array((4 - (floats.length % 4)) % 4).fill('0.0')];
+  const parts = [];
+  for (let part = 0; part < padded.length / 4; part++) parts.push(`  if (part == ${part}) return vec4(${padded.slice(4 * part, 4 * part + 4).join(', ')});`);
+  return [`vec4 cellularPart(${type} r, int part) {`, ...parts, '  return vec4(0.0);', '}'];
 }
 
 /** CELLULAR_VALUE(P, jitter): the output mapping of the function, or a fractal sum of it. */
 function valueLines(variant, output, fractal, values) {
-  const basis = `${outputs[output]}(CELLULAR_FUNCTION(P, jitter))`;
-  if (!fractal) return [`#define CELLULAR_VALUE(P, jitter) ${basis}`];
+  const { returns, dimension } = catalogue[variant];
+  const basis = `${outputs[output].glslName}(CELLULAR_FUNCTION(P, jitter))`;
+  const lines = outputLines(returns);
+  if (!fractal) return [...lines, `#define CELLULAR_VALUE(P, jitter) ${basis}`];
+  const { name } = fractals[fractal];
   return [
-    `#define CELLULAR_FRACTAL_${variants[variant].is3D ? 3 : 2}D(P, jitter) ${basis}`,
-    fractals[fractal].source,
-    `#define CELLULAR_VALUE(P, jitter) ${fractals[fractal].name}(P, jitter, ${values.octaves}, ${values.lacunarity}, ${values.gain})`,
+    ...lines,
+    `#define CELLULAR_FRACTAL_${dimension}D(P, jitter) ${basis}`,
+    snippets[name],
+    `#define CELLULAR_VALUE(P, jitter) ${name}(P, jitter, ${values.octaves}, ${values.lacunarity}, ${values.gain})`,
   ];
 }
 
@@ -54,23 +93,23 @@ function colorStage(ramp, tone) {
 }
 
 /** A program's name: the variant, what was added to it, and what it is for. */
-function programName(variant, { configurable = false, metric = 'euclidean', fractal = null }, ...what) {
+function programName(variant, { configurable = false, metric = defaults.metric, fractal = null }, ...what) {
   return [variant, configurable ? `configurable ${metric}` : null, fractal, ...what].filter(Boolean).join(' ');
 }
 
 /**
  * Sources of the program that draws `variant` through the output mapping `output`: the
  * value as grey, or, with `ramp`, through contrast, invert and that colour ramp.
- * @param {import('../variants.js').CellularVariant} variant
- * @param {import('../variants.js').CellularOutput} output
+ * @param {import('../catalogue.js').CellularFunction} variant
+ * @param {import('../results.js').CellularOutput} output
  * @param {import('../ramps.js').CellularRamp | null} [ramp=null]
  * @param {ProgramFeatures} [features]
+ * @returns {{ name: string, vertex: string, fragment: string }}
  */
 export function renderProgramSources(variant, output, ramp = null, features = {}) {
   const fragment = [
     ...functionLines(variant, features, UNIFORMS),
     programTemplates['parameters.glsl'],
-    programTemplates['outputs.glsl'],
     ...valueLines(variant, output, features.fractal, UNIFORMS),
     ...(ramp ? colorStage(ramp, [programTemplates['tone-uniforms.glsl']]) : []),
     programTemplates['render.frag'],
@@ -91,7 +130,7 @@ function floatLiteral(x) {
  * A stand-alone GLSL ES 3.00 fragment shader for one view, the view's numbers written in as
  * constants: draw it with a full-screen triangle on a target of the same size in pixels.
  * The configurable counterpart, metric and fractal sum are optional, as in the renderer.
- * @param {{ variant: import('../variants.js').CellularVariant, output: import('../variants.js').CellularOutput,
+ * @param {{ variant: import('../catalogue.js').CellularFunction, output: import('../results.js').CellularOutput,
  *   ramp: import('../ramps.js').CellularRamp, scale: number, offset: [number, number], jitter: number, z: number,
  *   contrast: number, invert: boolean, period?: number[], seed?: number, octaves?: number, lacunarity?: number,
  *   gain?: number } & ProgramFeatures} view
@@ -99,9 +138,10 @@ function floatLiteral(x) {
  */
 export function viewSnippetSource(view) {
   const { variant, output, ramp, scale, offset, jitter, z, contrast, invert } = view;
-  const { period = [289, 289, 289], seed = 0, octaves = FRACTAL_DEFAULTS.octaves, lacunarity = FRACTAL_DEFAULTS.lacunarity, gain = FRACTAL_DEFAULTS.gain } = view;
+  const untiled = limits.period.max;
+  const { period = [untiled, untiled, untiled], seed = defaults.seed, octaves = defaults.octaves, lacunarity = defaults.lacunarity, gain = defaults.gain } = view;
   const constants = {
-    period: `vec3(${[...period, 289, 289].slice(0, 3).map(floatLiteral).join(', ')})`,
+    period: `vec3(${[...period, untiled, untiled].slice(0, 3).map(floatLiteral).join(', ')})`,
     seed: floatLiteral(seed),
     octaves: String(octaves),
     lacunarity: floatLiteral(lacunarity),
@@ -109,7 +149,6 @@ export function viewSnippetSource(view) {
   };
   return [
     ...functionLines(variant, view, constants),
-    programTemplates['outputs.glsl'],
     ...valueLines(variant, output, view.fractal, constants),
     ...colorStage(ramp, [`#define CELLULAR_CONTRAST ${floatLiteral(contrast)}`, `#define CELLULAR_INVERT ${invert}`]),
     `#define CELLULAR_SCALE ${floatLiteral(scale)}`,
@@ -122,11 +161,13 @@ export function viewSnippetSource(view) {
 
 /**
  * Sources of the program that evaluates `variant` at points read from a texture.
- * @param {import('../variants.js').CellularVariant} variant
+ * @param {import('../catalogue.js').CellularFunction} variant
  * @param {{ cells?: boolean } & Omit<ProgramFeatures, 'fractal'>} [options] cells: read int
  *   cells from a second texture and call the integer-hash entry point (cell, fraction)
+ * @returns {{ name: string, vertex: string, fragment: string }}
  */
 export function sampleProgramSources(variant, options = {}) {
-  const fragment = [...functionLines(variant, options, UNIFORMS), programTemplates['parameters.glsl'], programTemplates['sample.frag']].join('\n');
+  const { returns } = catalogue[variant];
+  const fragment = [...functionLines(variant, options, UNIFORMS), programTemplates['parameters.glsl'], ...packingLines(returns), programTemplates['sample.frag']].join('\n');
   return { name: programName(variant, options, options.cells ? 'cell sampler' : 'sampler'), vertex: vertexSource, fragment };
 }
