@@ -1,10 +1,10 @@
 #!/usr/bin/env node
-// A simple timing of the configurable functions, the 2D slice and a fractal sum against
-// cellular2D and cellular3D, through headless-gl (the bench does not draw the configurable
-// and fractal programs): full-screen draws into a float target, the median of interleaved
-// rounds, reported as ratios to cellular2D (a software renderer's absolute figures say
-// nothing about a GPU).
-// Usage: node scripts/with-display.js node scripts/time-features.js [rounds]
+// npm run bench:features: a simple timing of the configurable functions, the 2D slice and a
+// fractal sum against cellular2D and cellular3D, through headless-gl (npm run bench does not
+// draw the configurable and fractal programs: they need uniforms its harness does not set):
+// full-screen draws into a float target, the median of interleaved rounds, reported as
+// ratios to cellular2D (a software renderer's absolute figures say nothing about a GPU).
+// Usage: npm run bench:features [-- rounds]
 import createGL from 'gl';
 import { createCellularRenderer, createFloatTarget } from '../src/index.js';
 
