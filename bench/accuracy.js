@@ -73,7 +73,7 @@ export function measure(variant, jitter, n, seed = 1) {
   return { points: n, f1Wrong, f1MaxError, f2Wrong, f2MaxError };
 }
 
-const percent = (wrong, n) => (wrong === 0 ? '0' : `${((100 * wrong) / n).toPrecision(2)}%`);
+export const percent = (wrong, n) => (wrong === 0 ? '0' : `${((100 * wrong) / n).toPrecision(2)}%`);
 
 /** The results as text rows, one per function and jitter. */
 export function formatTable(results) {

@@ -3,9 +3,8 @@
 // exactly what createCellularRenderer draws, and the others change one thing each.
 import { renderProgramSources, variants, outputs } from '../src/index.js';
 import { cellular2DBruteForce, cellular3DBruteForce, programTemplates } from '../src/generated/glsl.js';
+import { HEADER } from '../src/webgl/sources.js';
 import { lygiaWorley } from './lygia.js';
-
-const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
 
 /** The four functions of the source document's table, each timed through every distance output. */
 const FUNCTIONS = ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'];

@@ -53,7 +53,7 @@ const results = {
 
 if (options.only !== 'cpu') {
   const gl = createGL(1, 1, { createWebGL2Context: true });
-  if (!gl) throw new Error('headless-gl made no WebGL2 context: run with scripts/with-display.js, or see bench/README.md');
+  if (!gl) throw new Error("headless-gl made no WebGL2 context: run with scripts/with-display.js, or see the README's System prerequisites");
   // A software renderer gets a smaller target, so the bench ends in minutes, not hours.
   const software = SOFTWARE.test(rendererInfo(gl).renderer);
   const size = number('size', options.size ?? (software ? 512 : 4096));

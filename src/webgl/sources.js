@@ -4,7 +4,7 @@ import { variants, outputs, metrics, fractals } from '../variants.js';
 import { ramps } from '../ramps.js';
 import { FRACTAL_DEFAULTS } from '../cpu/fractal.js';
 
-const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
+export const HEADER = '#version 300 es\nprecision highp float;\nprecision highp int;\n';
 
 /** The full-screen triangle's vertex shader. */
 export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
