@@ -7,6 +7,7 @@
 // Usage: npm run bench:features [-- rounds]
 import createGL from 'gl';
 import { createCellularRenderer, createFloatTarget } from '../src/index.js';
+import { rendererInfo } from './gpu.js';
 
 const SIDE = 1024;
 const DRAWS = 4;
@@ -41,7 +42,7 @@ const samples = Object.fromEntries(Object.keys(renderers).map((name) => [name, [
 for (let r = 0; r < rounds; r++) for (const [name, entry] of Object.entries(renderers)) samples[name].push(time(entry));
 const median = (v) => v.slice().sort((a, b) => a - b)[Math.floor(v.length / 2)];
 const base = median(samples.cellular2D);
-console.log(`${gl.getParameter(gl.RENDERER)}; ${SIDE}×${SIDE} pixels, ${DRAWS} draws × ${rounds} rounds, median`);
+console.log(`${rendererInfo(gl).renderer}; ${SIDE}×${SIDE} pixels, ${DRAWS} draws × ${rounds} rounds, median`);
 for (const [name, v] of Object.entries(samples)) {
   console.log(`${name.padEnd(40)} ${median(v).toFixed(1).padStart(7)} ms/draw   ${(median(v) / base).toFixed(2)} × cellular2D's time`);
 }
