@@ -51,8 +51,8 @@ const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'contrast', 'invert', 'ta
  */
 export function createCellularRenderer(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant', 'output', 'ramp', 'configurable', 'metric', 'fractal'], 'createCellularRenderer');
-  const { variant = 'cellular2D', output = 'F1', ramp = null, ...requested } = options;
+  checkKeys(options, ['variant', 'output', 'ramp', 'configurable', 'metric', 'fractal', 'snippets'], 'createCellularRenderer');
+  const { variant = 'cellular2D', output = 'F1', ramp = null, snippets, ...requested } = options;
   checkChoice(variant, catalogue, 'variant');
   checkChoice(output, outputs, 'output');
   const { returns, dimension, defaultJitter } = catalogue[variant];
@@ -60,7 +60,7 @@ export function createCellularRenderer(gl, options = {}) {
     throw new CellularError(`output "${output}" cannot show ${variant} (it returns ${returns}); use one of ${results[returns].outputs.join(', ')}`);
   }
   if (ramp !== null) checkChoice(ramp, ramps, 'ramp');
-  const features = checkFeatures(variant, requested);
+  const features = { ...checkFeatures(variant, requested), snippets };
   const renderKeys = [...RENDER_KEYS, ...parameterNames(variant, features)];
 
   const program = createProgramFromSources(gl, renderProgramSources(variant, output, ramp, features));

@@ -27,23 +27,23 @@ const ROW = 1024;
 /**
  * Builds a program that evaluates one cellular function at arbitrary points.
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant?: import('../catalogue.js').CellularFunction, cells?: boolean, configurable?: boolean, metric?: import('../catalogue.js').CellularMetric }} [options]
+ * @param {{ variant?: import('../catalogue.js').CellularFunction, cells?: boolean } & Omit<import('./sources.js').ProgramFeatures, 'fractal'>} [options]
  *   cells: call the (ivecN cell, vecN fraction) entry point of an integer-hash variant;
  *   configurable: evaluate the variant's configurable counterpart (period and seed per call,
- *   `metric` at compile time), as createCellularRenderer does
+ *   `metric` at compile time), as createCellularRenderer does; snippets: as createCellularRenderer's
  * @returns {CellularSampler}
  */
 export function createCellularSampler(gl, options = {}) {
   checkWebGL2(gl);
-  checkKeys(options, ['variant', 'cells', 'configurable', 'metric'], 'createCellularSampler');
-  const { variant = 'cellular2D', cells = false, ...requested } = options;
+  checkKeys(options, ['variant', 'cells', 'configurable', 'metric', 'snippets'], 'createCellularSampler');
+  const { variant = 'cellular2D', cells = false, snippets, ...requested } = options;
   checkChoice(variant, catalogue, 'variant');
   if (typeof cells !== 'boolean') throw new CellularError(`cells must be true or false, got ${String(cells)}`);
   if (cells && !takesCells(variant)) {
     const integer = Object.keys(catalogue).filter(takesCells);
     throw new CellularError(`variant "${variant}" takes no integer cell; cells: true needs one of ${integer.join(', ')}`);
   }
-  const features = checkFeatures(variant, requested);
+  const features = { ...checkFeatures(variant, requested), snippets };
   const sampleKeys = ['jitter', ...(cells ? ['cells'] : []), ...parameterNames(variant, features)];
   const { dimension: components, defaultJitter, returns } = catalogue[variant];
   const { floats } = results[returns];

@@ -1,7 +1,8 @@
 // Assembles the complete GLSL ES 3.00 sources of the helpers' programs: the function's
 // snippet, the output mapping and result packing written from src/results.js, and the
-// program templates of glsl/program/.
-import * as snippets from '../generated/glsl.js';
+// program templates of glsl/program/. The snippets come from the caller (`snippets`, by
+// name), so that a bundle holds only those it passes; the root module passes them all.
+import { CellularError } from '../checks.js';
 import { programTemplates } from '../generated/program.js';
 import { catalogue, metrics, fractals } from '../catalogue.js';
 import { results, outputs, glslFloat } from '../results.js';
@@ -20,6 +21,8 @@ export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
  *   (period and seed as uniforms, the metric at compile time)
  * @property {import('../catalogue.js').CellularMetric} [metric='euclidean']
  * @property {import('../catalogue.js').CellularFractal | null} [fractal=null]
+ * @property {Readonly<Record<string, string>>} [snippets] the GLSL snippets by name, at least
+ *   those the program calls (`snippetsNeeded`); the root module's helpers pass every one
  */
 
 /** Where a program finds the per-draw parameters: the uniforms of glsl/program/parameters.glsl. */
@@ -34,11 +37,38 @@ const UNIFORMS = { period: 'u_period', seed: 'u_seed', octaves: 'u_octaves', lac
 export const drawnFunction = (variant, configurable) => (configurable ? catalogue[variant].configurable : variant);
 
 /**
+ * The names of the snippets a program calls: the function (or its configurable counterpart)
+ * and the fractal sum.
+ * @param {import('../catalogue.js').CellularFunction} variant
+ * @param {ProgramFeatures} [features]
+ * @returns {string[]}
+ */
+export function snippetsNeeded(variant, { configurable = false, fractal = null } = {}) {
+  return [drawnFunction(variant, configurable), ...(fractal ? [fractals[fractal].name] : [])];
+}
+
+/**
+ * Throws unless `snippets` holds the GLSL of every snippet the program calls. Makes no GL call.
+ * @param {string} variant
+ * @param {ProgramFeatures} features
+ */
+export function checkSnippets(variant, features) {
+  const { snippets } = features;
+  if (snippets === null || typeof snippets !== 'object') {
+    throw new CellularError(
+      `snippets must be an object of GLSL snippets by name, got ${String(snippets)}: pass e.g. { ${snippetsNeeded(variant, features).join(', ')} } imported from 'webgl-cellular', or use the helpers of 'webgl-cellular' itself, which hold every snippet`,
+    );
+  }
+  const missing = snippetsNeeded(variant, features).filter((name) => typeof snippets[name] !== 'string');
+  if (missing.length > 0) throw new CellularError(`snippets lacks ${missing.join(' and ')}, which this program calls; import ${missing.length > 1 ? 'them' : 'it'} from 'webgl-cellular'`);
+}
+
+/**
  * The function's source (under its metric) and the defines CELLULAR_FUNCTION(P, jitter),
  * CELLULAR_3D and CELLULAR_CELLS (the sampler's integer-cell entry point). `values` holds the
  * GLSL of the period (a vec3) and the seed.
  */
-function functionLines(variant, { configurable = false, metric = defaults.metric, cells = false }, values) {
+function functionLines(variant, { configurable = false, metric = defaults.metric, cells = false, snippets }, values) {
   const name = drawnFunction(variant, configurable);
   const { dimension, role } = catalogue[name];
   const lines = [HEADER];
@@ -73,7 +103,7 @@ function packingLines(type) {
 }
 
 /** CELLULAR_VALUE(P, jitter): the output mapping of the function, or a fractal sum of it. */
-function valueLines(variant, output, fractal, values) {
+function valueLines(variant, output, { fractal = null, snippets }, values) {
   const { returns, dimension } = catalogue[variant];
   const basis = `${outputs[output].glslName}(CELLULAR_FUNCTION(P, jitter))`;
   const lines = outputLines(returns);
@@ -107,10 +137,11 @@ function programName(variant, { configurable = false, metric = defaults.metric, 
  * @returns {{ name: string, vertex: string, fragment: string }}
  */
 export function renderProgramSources(variant, output, ramp = null, features = {}) {
+  checkSnippets(variant, features);
   const fragment = [
     ...functionLines(variant, features, UNIFORMS),
     programTemplates['parameters.glsl'],
-    ...valueLines(variant, output, features.fractal, UNIFORMS),
+    ...valueLines(variant, output, features, UNIFORMS),
     ...(ramp ? colorStage(ramp, [programTemplates['tone-uniforms.glsl']]) : []),
     programTemplates['render.frag'],
   ].join('\n');
@@ -138,6 +169,7 @@ function floatLiteral(x) {
  */
 export function viewSnippetSource(view) {
   const { variant, output, ramp, scale, offset, jitter, z, contrast, invert } = view;
+  checkSnippets(variant, view);
   const untiled = limits.period.max;
   const { period = [untiled, untiled, untiled], seed = defaults.seed, octaves = defaults.octaves, lacunarity = defaults.lacunarity, gain = defaults.gain } = view;
   const constants = {
@@ -149,7 +181,7 @@ export function viewSnippetSource(view) {
   };
   return [
     ...functionLines(variant, view, constants),
-    ...valueLines(variant, output, view.fractal, constants),
+    ...valueLines(variant, output, view, constants),
     ...colorStage(ramp, [`#define CELLULAR_CONTRAST ${floatLiteral(contrast)}`, `#define CELLULAR_INVERT ${invert}`]),
     `#define CELLULAR_SCALE ${floatLiteral(scale)}`,
     `#define CELLULAR_OFFSET vec2(${floatLiteral(offset[0])}, ${floatLiteral(offset[1])})`,
@@ -167,6 +199,7 @@ export function viewSnippetSource(view) {
  * @returns {{ name: string, vertex: string, fragment: string }}
  */
 export function sampleProgramSources(variant, options = {}) {
+  checkSnippets(variant, options);
   const { returns } = catalogue[variant];
   const fragment = [...functionLines(variant, options, UNIFORMS), programTemplates['parameters.glsl'], ...packingLines(returns), programTemplates['sample.frag']].join('\n');
   return { name: programName(variant, options, options.cells ? 'cell sampler' : 'sampler'), vertex: vertexSource, fragment };
