@@ -8,7 +8,8 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, expect, test, vi } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/index.js';
+import * as root from '../src/index.js';
+import { catalogue, snippetNames } from '../src/catalogue.js';
 
 // Each test starts Node processes; on a busy two-core machine that takes seconds.
 vi.setConfig({ testTimeout: 60_000 });
@@ -36,13 +37,14 @@ afterAll(() => rmSync(project, { recursive: true, force: true }));
 test('the package holds the sources, the built GLSL and types, and nothing else', () => {
   const files = packed.files.map((file) => file.path).sort();
   const listed = execFileSync('git', ['ls-files', '--cached', '--others', '--exclude-standard', 'src'], { cwd: root, encoding: 'utf8' });
-  const tracked = [...new Set(listed.split('\n').filter(Boolean))];
+  // The generated modules are built by prepack, not kept in git.
+  const tracked = [...new Set([...listed.split('\n').filter(Boolean), 'src/generated/glsl.js', 'src/generated/program.js'])];
   // Built files only for what is there now: a snippet per public glsl/ file, a declaration per module.
   const snippets = readdirSync(join(root, 'glsl')).filter((file) => /^[A-Za-z_]\w*\.glsl$/.test(file));
   const declarations = tracked.filter((file) => !file.startsWith('src/cli/')).map((file) => file.replace(/^src\/(.*)\.js$/, 'dist/types/$1.d.ts'));
   const expected = ['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', ...tracked, ...snippets.map((file) => `dist/glsl/${file}`), ...declarations];
   expect(files).toEqual(expected.sort());
-  for (const name of Object.keys(variants)) expect(files).toContain(`dist/glsl/${name}.glsl`);
+  for (const name of snippetNames) expect(files).toContain(`dist/glsl/${name}.glsl`);
   for (const target of [pkg.types, pkg.bin['webgl-cellular'], ...Object.values(pkg.exports).flatMap((entry) => (typeof entry === 'string' ? [entry] : Object.values(entry)))]) {
     if (!target.includes('*')) expect(files).toContain(target.replace(/^\.\//, ''));
   }
@@ -52,12 +54,12 @@ test('plain Node ESM imports the root module and the CPU reference', () => {
   const script = `
     import * as root from 'webgl-cellular';
     import { cellular2D, cellular3D } from 'webgl-cellular/cpu';
-    console.log(JSON.stringify({ snippet: root.cellular2D, variants: Object.keys(root.variants), f2: cellular2D(0.3, 7.9), f3: cellular3D(-1.5, 2.25, 300.5, 0.5) }));`;
+    console.log(JSON.stringify({ snippet: root.cellular2D, catalogue: Object.keys(root.catalogue), f2: cellular2D(0.3, 7.9), f3: cellular3D(-1.5, 2.25, 300.5, 0.5) }));`;
   const { status, stdout, stderr } = inProject(process.execPath, ['--input-type=module', '-e', script]);
   expect(status, stderr).toBe(0);
   const result = JSON.parse(stdout);
   expect(result.snippet).toContain('vec2 cellular2D(vec2 P, float jitter)');
-  expect(result.variants).toEqual(Object.keys(variants));
+  expect(result.catalogue).toEqual(Object.keys(catalogue));
   expect(result.f2).toEqual(cpu.cellular2D(0.3, 7.9));
   expect(result.f3).toEqual(cpu.cellular3D(-1.5, 2.25, 300.5, 0.5));
 });
@@ -73,7 +75,7 @@ test('npx webgl-cellular works from the tarball, on the CPU reference when gl is
   expect([png.width, png.height]).toEqual([32, 16]);
 });
 
-test('a Vite app bundles the root module and a ?raw .glsl file, and drops what it does not use', () => {
+test('a Vite app bundles the root module, a ?raw .glsl file and the lean helpers, with only the GLSL it uses', () => {
   const app = join(project, 'app');
   cpSync(join(root, 'test', 'vite-app'), app, { recursive: true });
   const build = spawnSync(process.execPath, [tool('vite', 'vite.js'), 'build'], { cwd: app, encoding: 'utf8' });
@@ -81,9 +83,14 @@ test('a Vite app bundles the root module and a ?raw .glsl file, and drops what i
   const assets = join(app, 'dist', 'assets');
   const [bundle] = readdirSync(assets).filter((file) => file.endsWith('.js'));
   const code = readFileSync(join(assets, bundle), 'utf8');
-  expect(code).not.toContain('vec2 cellular3D(vec3 P, float jitter)');
+  // The app draws cellular2D through the lean helpers: every other snippet's code stays out.
+  expect(code).toContain('vec2 cellular2D(vec2 P, float jitter)');
+  const definition = (name) => root[name].split('\n').find((line) => new RegExp(`^\\w+ ${name}\\(`).test(line));
+  const bundled = snippetNames.filter((name) => name !== 'cellular2D' && code.includes(definition(name)));
+  expect(bundled, `${code.length} bytes bundled`).toEqual([]);
   return import(pathToFileURL(join(assets, bundle)).href).then(() => {
-    const { sameSnippet, snippetLength, outputs } = globalThis.webglCellularApp;
+    const { sameSnippet, snippetLength, outputs, drawNoise } = globalThis.webglCellularApp;
+    expect(typeof drawNoise).toBe('function');
     expect(sameSnippet).toBe(true);
     expect(snippetLength).toBeGreaterThan(1000);
     expect(outputs).toContain('F1');
