@@ -383,6 +383,6 @@ test('takes the README screenshot', async () => {
   mkdirSync(join(root, 'test', 'output'), { recursive: true });
   writeFileSync(join(root, 'test', 'output', 'playground.png'), png);
   // `npm run screenshot:playground` refreshes the committed copy the README shows.
-  if (process.env.CELLULAR_SCREENSHOTS === '1') writeFileSync(join(root, 'playground', 'screenshots', 'playground.png'), png);
+  if (process.env.CELLULAR_SCREENSHOTS === '1') writeFileSync(join(root, 'bench', 'images', 'playground.png'), png);
   await close();
 }, 30_000);
