@@ -1,14 +1,15 @@
 #!/usr/bin/env node
 // npm run accuracy: how often each fast function's F1 and F2 differ from the exact brute
 // force over the same feature points, and by how much, on uniform random points. Prints a
-// table and writes bench/results/accuracy.json. Every function of the variants table is
+// table and writes bench/results/accuracy.json. Every function of the catalogue is
 // measured; one that returns no F1 and F2, or has no brute force of its layout, is listed
 // as such, not left out.
 // Usage: node bench/accuracy.js [--points N]   (default 10^6 per function and jitter)
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { variants, results as resultTypes } from '../src/variants.js';
+import { catalogue } from '../src/catalogue.js';
+import { results as resultTypes } from '../src/results.js';
 import * as cpu from '../src/cpu/index.js';
 import { random } from '../test/random.js';
 
@@ -19,7 +20,7 @@ export const THRESHOLD = 1e-6;
 const HALF_WIDTH = 1000;
 
 /** Whether `variant` returns F1 and F2 (alone, or in a struct's F). */
-export const hasDistances = (variant) => resultTypes[variants[variant].returns].floats.slice(0, 2).join() === 'F1,F2';
+export const hasDistances = (variant) => resultTypes[catalogue[variant].returns].floats.slice(0, 2).join() === 'F1,F2';
 
 /** [F1, F2] of a CPU function's result: the array itself, or a struct's F. */
 export const distancesOf = (result) => (Array.isArray(result) ? result : result.F);
@@ -36,7 +37,7 @@ export function exactOf(variant) {
 export function measure(variant, jitter, n, seed = 1) {
   const fast = cpu[variant];
   const exact = exactOf(variant);
-  const is3D = variants[variant].is3D;
+  const is3D = catalogue[variant].dimension === 3;
   const next = random(seed);
   const coordinate = () => Math.fround((next() * 2 - 1) * HALF_WIDTH);
   let f1Wrong = 0;
@@ -75,9 +76,9 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const n = at > 0 ? Number(process.argv[at + 1]) : 1e6;
   if (!Number.isInteger(n) || n < 1) throw new Error(`--points must be a positive integer, got ${process.argv[at + 1]}`);
   const results = [];
-  for (const variant of Object.keys(variants)) {
+  for (const variant of Object.keys(catalogue)) {
     if (!hasDistances(variant)) {
-      results.push({ variant, note: `returns no F1, F2 (a ${variants[variant].returns})` });
+      results.push({ variant, note: `returns no F1, F2 (a ${catalogue[variant].returns})` });
       continue;
     }
     if (!exactOf(variant)) {

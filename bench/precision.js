@@ -6,7 +6,7 @@
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { variants } from '../src/variants.js';
+import { catalogue, takesCells } from '../src/catalogue.js';
 import * as cpu from '../src/cpu/index.js';
 import { mod289, permute } from '../src/cpu/float32.js';
 
@@ -18,7 +18,7 @@ const OTHER_AXES = [0.37, 0.61];
 
 /** The first float of a CPU function's result: F1, or the value of a float function. */
 const firstOf = (result) => (typeof result === 'number' ? result : Array.isArray(result) ? result[0] : result.F[0]);
-const otherAxes = (variant) => OTHER_AXES.slice(0, variants[variant].is3D ? 2 : 1);
+const otherAxes = (variant) => OTHER_AXES.slice(0, catalogue[variant].dimension - 1);
 const plain = (variant, x) => cpu[variant]([x, ...otherAxes(variant)]);
 // The integer-hash functions take P as { cell, fraction } too: cell (start, 0[, 0]), fraction (f, the other axes).
 const atCell = (variant, cell, f) => {
@@ -53,7 +53,7 @@ export function degradedMagnitude(variant, options) {
 
 /** The smallest whole shift p <= maxShift along `axis` after which 64 points all repeat. */
 export function period(variant, axis, maxShift = 2048) {
-  const components = variants[variant].is3D ? 3 : 2;
+  const components = catalogue[variant].dimension;
   // Points on a 1/64 grid below 2^10: exact in float32 before and after any shift tried.
   const points = Array.from({ length: 64 }, (_, n) => Array.from({ length: components }, (_, c) => ((n * 37 + c * 101) % 640) / 64 - 5));
   const evaluate = (p) => firstOf(cpu[variant](p));
@@ -94,11 +94,11 @@ export function mod289Limits(sign) {
 /** Every measurement, as written to bench/results/precision.json. */
 export function measurePrecision() {
   const functions = {};
-  for (const [variant, { is3D, integerHash }] of Object.entries(variants)) {
+  for (const [variant, { dimension }] of Object.entries(catalogue)) {
     functions[variant] = {
       degradedAt: degradedMagnitude(variant),
-      period: Array.from({ length: is3D ? 3 : 2 }, (_, axis) => period(variant, axis)),
-      ...(integerHash ? { cellStepsAt2To30: stepsAcrossCell(variant, 2 ** 30, { cells: true }) } : {}),
+      period: Array.from({ length: dimension }, (_, axis) => period(variant, axis)),
+      ...(takesCells(variant) ? { cellStepsAt2To30: stepsAcrossCell(variant, 2 ** 30, { cells: true }) } : {}),
     };
   }
   return { samples: SAMPLES, coarsestSteps: COARSEST_STEPS, functions, mod289: { positive: mod289Limits(1), negative: mod289Limits(-1) } };

@@ -1,11 +1,11 @@
-// npm run accuracy covers every function of the variants table, and its counts react to
+// npm run accuracy covers every function of the catalogue, and its counts react to
 // real errors: a small run, checked against what the exact-F1 argument predicts.
 import { expect, test } from 'vitest';
-import { variants } from '../src/variants.js';
+import { catalogue } from '../src/catalogue.js';
 import { exactOf, formatTable, hasDistances, measure } from '../bench/accuracy.js';
 
 test('every function that returns F1 and F2 has a brute force over its own feature points', () => {
-  const missing = Object.keys(variants).filter((variant) => hasDistances(variant) && !exactOf(variant));
+  const missing = Object.keys(catalogue).filter((variant) => hasDistances(variant) && !exactOf(variant));
   expect(missing, 'add their layouts to exactCellular2D/3D (or the Int ones) in src/cpu').toEqual([]);
 });
 

@@ -1,7 +1,7 @@
 // The float64 fast path agrees with the float32 reference to FAST_AGREEMENT.
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/index.js';
+import { catalogue } from '../src/catalogue.js';
 import { randomPoints } from './random.js';
 
 const POINTS = 20000;
@@ -9,8 +9,7 @@ const CENTRES = [0, 289, -289, 1e4, 1e5];
 const HALF_WIDTH = 8;
 
 describe.each(Object.keys(cpu.fastFunctions))('fast %s agrees with the float32 reference', (variant) => {
-  const { is3D, defaultJitter } = variants[variant];
-  const components = is3D ? 3 : 2;
+  const { dimension: components, defaultJitter } = catalogue[variant];
   const fast = cpu.fastFunctions[variant];
   const cases = CENTRES.flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
 

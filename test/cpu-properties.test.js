@@ -1,14 +1,14 @@
 // Properties of the CPU reference that hold for any correct cellular noise of this kind.
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/variants.js';
+import { catalogue, takesCells } from '../src/catalogue.js';
 import { random, randomPoints } from './random.js';
 
-const is3D = (variant) => variants[variant].is3D;
+const is3D = (variant) => catalogue[variant].dimension === 3;
 const evaluate = (variant, p, jitter) => cpu[variant](p, jitter);
 
 // The functions that return vec2(F1, F2); the richer ones have their own tests.
-const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
+const distanceVariants = Object.keys(catalogue).filter((name) => catalogue[name].returns === 'vec2');
 
 describe.each(distanceVariants)('%s', (variant) => {
   const components = is3D(variant) ? 3 : 2;
@@ -31,7 +31,7 @@ describe.each(distanceVariants)('%s', (variant) => {
     }
   });
 
-  test.skipIf(variants[variant].integerHash)('repeats with period 289 on every axis', () => {
+  test.skipIf(takesCells(variant))('repeats with period 289 on every axis', () => {
     // Points on a 1/64 grid with |P| < 2^12 are exact in float32 before and after the shift.
     const next = random(5);
     for (let n = 0; n < 3000; n++) {

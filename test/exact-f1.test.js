@@ -7,7 +7,7 @@
 // argument, and the same bound, holds for it.
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/variants.js';
+import { catalogue } from '../src/catalogue.js';
 import { randomPoints } from './random.js';
 
 const BOUND_2D = 7 / 12;
@@ -23,7 +23,7 @@ const cases = [
 
 /** How many of n random points get an F1 other than the brute force's. */
 function wrongF1(variant, jitter, n, seed) {
-  const components = variants[variant].is3D ? 3 : 2;
+  const components = catalogue[variant].dimension;
   const fast = cpu[variant];
   const points = randomPoints(seed, n, components, 0, 1000);
   let wrong = 0;
@@ -35,7 +35,7 @@ function wrongF1(variant, jitter, n, seed) {
 }
 
 test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, bound) => {
-  expect(variants[variant].defaultJitter).toBe(bound);
+  expect(catalogue[variant].defaultJitter).toBe(bound);
 });
 
 describe.each(cases)('%s', (variant, bound) => {

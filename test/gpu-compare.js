@@ -1,6 +1,6 @@
 // Samples a function on the GPU and on the CPU reference at the same float32 points, and
 // measures how far apart each named float of the result is.
-import { createCellularSampler, variants } from '../src/index.js';
+import { createCellularSampler, catalogue } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 
 /** The float that a name from `results[type].floats` ('F1', 'nearest.x', 'value') names in a CPU result. */
@@ -35,7 +35,7 @@ export function disposeSamplers() {
 export function compare(gl, variant, points, jitter) {
   const gpuSampler = sampler(gl, variant);
   const { floats } = gpuSampler;
-  const components = variants[variant].is3D ? 3 : 2;
+  const components = catalogue[variant].dimension;
   const gpu = gpuSampler.sample(points, { jitter });
   const maxDelta = Object.fromEntries(floats.map((name) => [name, 0]));
   const cpuResults = [];

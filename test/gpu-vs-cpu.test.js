@@ -1,6 +1,6 @@
 // The GPU and the CPU reference, fed the same float32 points, agree on F1 and F2.
 import { afterAll, describe, expect, test } from 'vitest';
-import { createCellularSampler, variants } from '../src/index.js';
+import { createCellularSampler, catalogue } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 import { webgl2 } from './gl.js';
 import { randomPoints } from './random.js';
@@ -14,11 +14,10 @@ const samplers = {};
 afterAll(() => Object.values(samplers).forEach((s) => s.dispose()));
 
 // The functions that return vec2(F1, F2); the richer ones have their own tests.
-const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
+const distanceVariants = Object.keys(catalogue).filter((name) => catalogue[name].returns === 'vec2');
 
 describe.each(distanceVariants)('%s on the GPU matches the CPU reference', (variant) => {
-  const { is3D, defaultJitter } = variants[variant];
-  const components = is3D ? 3 : 2;
+  const { dimension: components, defaultJitter } = catalogue[variant];
   const jitters = [...new Set([0, 0.5, defaultJitter, 1])];
   const cases = CENTRES.flatMap((centre) => jitters.map((jitter) => [centre, jitter]));
 

@@ -1,7 +1,7 @@
 // The integer-hash family: its hash is pcg3d bit for bit, and GPU and CPU agree when P is
 // given as an int cell plus a float fraction, at cell indices up to 10^9 and beyond.
 import { afterAll, describe, expect, test } from 'vitest';
-import { cellular3DInt, createCellularSampler, createFloatTarget, createProgramFromSources, variants } from '../src/index.js';
+import { cellular3DInt, createCellularSampler, createFloatTarget, createProgramFromSources, catalogue, takesCells } from '../src/index.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import * as cpu from '../src/cpu/index.js';
 import { pcg3d } from '../src/cpu/pcg.js';
@@ -12,7 +12,7 @@ const SIDE = 128;
 const TOLERANCE = 1e-5;
 const CENTRES = [0, 1e6, -1e6, 1e9, -1e9, 2 ** 31 - 5];
 const HALF_WIDTH = 4; // cells on each side of the centre
-const integerVariants = Object.keys(variants).filter((name) => variants[name].integerHash);
+const integerVariants = Object.keys(catalogue).filter(takesCells);
 
 // pcg3d spelled out in BigInt arithmetic mod 2^32: an independent reading of the uint ops.
 function pcg3dBig(x, y, z) {
@@ -106,8 +106,7 @@ const samplers = {};
 afterAll(() => Object.values(samplers).forEach((s) => s.dispose()));
 
 describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU reference', (variant) => {
-  const { is3D, defaultJitter } = variants[variant];
-  const components = is3D ? 3 : 2;
+  const { dimension: components, defaultJitter } = catalogue[variant];
   const cases = CENTRES.flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
 
   test.each(cases)('around cell %d, jitter %d', (centre, jitter) => {
@@ -133,8 +132,7 @@ describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU re
 });
 
 describe.each(integerVariants)('%s', (variant) => {
-  const { is3D } = variants[variant];
-  const components = is3D ? 3 : 2;
+  const components = catalogue[variant].dimension;
   const evaluate = (p) => cpu[variant](p);
 
   test('does not repeat every 289 cells: most points change when shifted by 289', () => {

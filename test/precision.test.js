@@ -2,11 +2,11 @@
 // a cell finely, the 289-cell period, and the exact range of mod 289. The README states
 // these numbers from bench/results/precision.json, written by the same measurements.
 import { describe, expect, test } from 'vitest';
-import { variants } from '../src/variants.js';
+import { catalogue, takesCells } from '../src/catalogue.js';
 import { COARSEST_STEPS, degradedMagnitude, mod289Limits, period, stepsAcrossCell } from '../bench/precision.js';
 
-const names = Object.keys(variants);
-const integerHash = names.filter((name) => variants[name].integerHash);
+const names = Object.keys(catalogue);
+const integerHash = names.filter(takesCells);
 
 // float32 keeps 24 significant bits: the first power of two whose float32 step is coarser
 // than a cell's 1/COARSEST_STEPS, worked out from the representation itself.
@@ -23,16 +23,16 @@ describe.each(names)('%s', (name) => {
     expect(stepsAcrossCell(name, coarse / 2)).toBeGreaterThan(COARSEST_STEPS);
   });
 
-  if (variants[name].integerHash) {
+  if (takesCells(name)) {
     test('given a cell and a fraction, resolves every sample at cell 2^30', { timeout: 60000 }, () => {
       expect(stepsAcrossCell(name, 2 ** 30, { cells: true })).toBe(4096);
     });
     test('does not repeat within 2048 cells on any axis', { timeout: 60000 }, () => {
-      for (let axis = 0; axis < (variants[name].is3D ? 3 : 2); axis++) expect(period(name, axis)).toBe(null);
+      for (let axis = 0; axis < catalogue[name].dimension; axis++) expect(period(name, axis)).toBe(null);
     });
   } else {
     test('repeats every 289 cells on every axis, and not sooner', { timeout: 60000 }, () => {
-      for (let axis = 0; axis < (variants[name].is3D ? 3 : 2); axis++) expect(period(name, axis, 300)).toBe(289);
+      for (let axis = 0; axis < catalogue[name].dimension; axis++) expect(period(name, axis, 300)).toBe(289);
     });
   }
 });

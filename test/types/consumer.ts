@@ -7,11 +7,11 @@ import {
   createFloatTarget,
   CellularError,
   outputs,
-  variants,
+  catalogue,
   type CellularOutput,
   type CellularRenderer,
   type CellularSampler,
-  type CellularVariant,
+  type CellularFunction,
   type FloatTarget,
 } from 'webgl-cellular';
 import { cellular3D as cellular3DOnCpu, cellular2DInt as cellular2DIntOnCpu, bruteForce } from 'webgl-cellular/cpu';
@@ -19,10 +19,10 @@ import { cellular3D as cellular3DOnCpu, cellular2DInt as cellular2DIntOnCpu, bru
 const snippet: string = cellular2D;
 const fragment = `#version 300 es\nprecision highp float;\n${snippet}\nout vec4 color;\nvoid main() { color = vec4(cellular2D(gl_FragCoord.xy / 64.0).x); }`;
 
-const names: CellularVariant[] = Object.keys(variants) as CellularVariant[];
-const defaultJitter: number = variants.cellular2x2.defaultJitter;
+const names: CellularFunction[] = Object.keys(catalogue) as CellularFunction[];
+const defaultJitter: number = catalogue.cellular2x2.defaultJitter;
 const mapping: CellularOutput = 'F2-F1';
-const glslName: string = outputs[mapping];
+const glslName: string = outputs[mapping].glslName;
 
 function draw(gl: WebGL2RenderingContext): Float32Array {
   const renderer: CellularRenderer = createCellularRenderer(gl, { variant: 'cellular3D', output: 'F1' });
