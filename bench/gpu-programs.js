@@ -1,9 +1,10 @@
 // The fragment shaders the GPU bench times. Every one is the helpers' render.frag around a
 // different CELLULAR_VALUE, so they differ in the noise function alone: the plain rows are
 // exactly what createCellularRenderer draws, and the others change one thing each.
-import { renderProgramSources, variants, outputs } from '../src/index.js';
-import { cellular2DBruteForce, cellular3DBruteForce, programTemplates } from '../src/generated/glsl.js';
-import { HEADER } from '../src/webgl/sources.js';
+import { renderProgramSources, catalogue, outputs } from '../src/index.js';
+import * as snippets from '../src/generated/glsl.js';
+import { programTemplates } from '../src/generated/program.js';
+import { HEADER, outputSource } from '../src/webgl/sources.js';
 import { lygiaWorley } from './lygia.js';
 
 /** The four functions of the source document's table, each timed through every distance output. */
@@ -17,7 +18,7 @@ export const COMPARED_OUTPUT = 'F2-F1';
 export function benchFragment({ source, is3D, value, defines = [] }) {
   return [
     HEADER + source,
-    programTemplates['outputs.glsl'],
+    outputSource(['vec2']),
     ...defines,
     ...(is3D ? ['#define CELLULAR_3D'] : []),
     `#define CELLULAR_VALUE(P, jitter) ${value}`,
@@ -25,7 +26,19 @@ export function benchFragment({ source, is3D, value, defines = [] }) {
   ].join('\n');
 }
 
-const shown = (call) => `${outputs[COMPARED_OUTPUT]}(${call})`;
+const shown = (call) => `${outputs[COMPARED_OUTPUT].glslName}(${call})`;
+
+const width = ({ block }) => block.to - block.from + 1;
+
+/**
+ * The source document's function a catalogue function varies: the one of the same dimension
+ * and block size, or else of the same dimension and feature points (the brute forces).
+ */
+function comparedWith(name) {
+  const info = catalogue[name];
+  const same = FUNCTIONS.filter((f) => catalogue[f].dimension === info.dimension);
+  return same.find((f) => width(catalogue[f]) === width(info)) ?? same.find((f) => catalogue[f].points === info.points);
+}
 
 /**
  * Every program of the bench: { id, label, is3D, jitter, reference, fragment }, where
@@ -35,7 +48,8 @@ export function benchPrograms() {
   const programs = [];
   const plainId = (variant) => `${variant} ${COMPARED_OUTPUT}`;
   for (const variant of FUNCTIONS) {
-    const { is3D, defaultJitter } = variants[variant];
+    const { dimension, defaultJitter } = catalogue[variant];
+    const is3D = dimension === 3;
     for (const output of DISTANCES) {
       programs.push({
         id: `${variant} ${output}`,
@@ -52,32 +66,20 @@ export function benchPrograms() {
       is3D,
       jitter: defaultJitter,
       reference: plainId(variant),
-      fragment: benchFragment({ source: variants[variant].source, is3D, value: shown(`${variant}(P, ${defaultJitter.toFixed(1)})`) }),
+      fragment: benchFragment({ source: snippets[variant], is3D, value: shown(`${variant}(P, ${defaultJitter.toFixed(1)})`) }),
     });
   }
   // The catalogue's other F1/F2 functions, each next to the function it varies.
-  for (const [variant, { is3D, defaultJitter, returns }] of Object.entries(variants)) {
-    if (FUNCTIONS.includes(variant) || returns !== 'vec2') continue;
+  for (const [variant, { dimension, defaultJitter, returns, role, block }] of Object.entries(catalogue)) {
+    if (FUNCTIONS.includes(variant) || returns !== 'vec2' || role === 'configurable') continue;
+    const searched = role === 'brute force' ? ` (${Array(dimension).fill(width({ block })).join('×')} brute force)` : '';
     programs.push({
       id: plainId(variant),
-      label: `${variant}, ${COMPARED_OUTPUT}`,
-      is3D,
+      label: `${variant}${searched}, ${COMPARED_OUTPUT}`,
+      is3D: dimension === 3,
       jitter: defaultJitter,
-      reference: plainId(variant.replace(/Exact|Int/g, '')),
+      reference: plainId(comparedWith(variant)),
       fragment: renderProgramSources(variant, COMPARED_OUTPUT).fragment,
-    });
-  }
-  for (const [name, source, is3D, reference] of [
-    ['cellular2DBruteForce', cellular2DBruteForce, false, 'cellular2D'],
-    ['cellular3DBruteForce', cellular3DBruteForce, true, 'cellular3D'],
-  ]) {
-    programs.push({
-      id: name,
-      label: `${name} (5×${is3D ? '5×5' : '5'} brute force), ${COMPARED_OUTPUT}`,
-      is3D,
-      jitter: 1,
-      reference: plainId(reference),
-      fragment: benchFragment({ source, is3D, value: shown(`${name}(P, jitter)`) }),
     });
   }
   for (const [is3D, reference] of [[false, 'cellular2D'], [true, 'cellular3D']]) {

@@ -22,7 +22,8 @@ const describe = (value) =>
 export function checkKeys(options, allowed, what) {
   if (options === null || typeof options !== 'object') throw new CellularError(`${what} must be an object, got ${describe(options)}`);
   for (const key of Object.keys(options)) {
-    if (!allowed.includes(key)) throw new CellularError(`unknown option "${key}" for ${what}; allowed: ${allowed.join(', ')}`);
+    if (allowed.includes(key)) continue;
+    throw new CellularError(allowed.length ? `unknown option "${key}" for ${what}; allowed: ${allowed.join(', ')}` : `${what} takes no options, got "${key}"`);
   }
 }
 

@@ -18,7 +18,8 @@ export { ramps } from './ramps.js';
  * @param {T} options
  * @returns {T & { snippets: Readonly<Record<string, string>> }}
  */
-const withEverySnippet = (options) => ({ snippets: allSnippets, ...options });
+// Anything but an object goes through as it is, for the helper's own check to refuse.
+const withEverySnippet = (options) => (options !== null && typeof options === 'object' ? { snippets: allSnippets, ...options } : options);
 
 /**
  * Builds the program for one cellular function and output mapping (see webgl-cellular/webgl),

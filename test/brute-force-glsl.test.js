@@ -54,7 +54,7 @@ describe.each([
     for (let n = 0; n < SIDE * SIDE; n++) {
       const x = f32(((n % SIDE) + 0.5) * SCALE + offset);
       const y = f32((Math.floor(n / SIDE) + 0.5) * SCALE + offset);
-      const [f1, f2] = is3D ? exact(x, y, Z, jitter) : exact(x, y, jitter);
+      const [f1, f2] = exact(is3D ? [x, y, Z] : [x, y], jitter);
       max = Math.max(max, Math.abs(gpu[4 * n] - f1), Math.abs(gpu[4 * n + 1] - f2));
     }
     console.log(`${name} from ${offset}, jitter ${jitter}: ${SIDE * SIDE} pixels, max |ΔF| ${max.toExponential(2)}`);

@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, test, vi } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
-import { variants, outputs, results } from '../src/index.js';
+import { catalogue, outputs, results } from '../src/index.js';
 
 // Each test starts Node processes; on a busy two-core machine that takes seconds.
 vi.setConfig({ testTimeout: 60_000 });
@@ -42,7 +42,7 @@ function expectedSamples({ variant, output, width, height, scale, offset, z, jit
     const y = f32(f32((height - 1 - row + 0.5) * f32(scale)) + f32(offset[1]));
     for (let i = 0; i < width; i++) {
       const x = f32(f32((i + 0.5) * f32(scale)) + f32(offset[0]));
-      const F = cpu[variant](variants[variant].is3D ? [x, y, z] : [x, y], jitter);
+      const F = cpu[variant](catalogue[variant].dimension === 3 ? [x, y, z] : [x, y], jitter);
       samples.push(Math.round(Math.min(1, Math.max(0, cpu.outputValue(output, F))) * max));
     }
   }
@@ -50,15 +50,15 @@ function expectedSamples({ variant, output, width, height, scale, offset, z, jit
 }
 
 // Functions with a configurable form take --seed and --period; `plain` is one without.
-const configurable = Object.keys(variants).filter((name) => variants[name].configurable);
-const plain = Object.keys(variants).find((name) => !variants[name].configurable);
+const configurable = Object.keys(catalogue).filter((name) => catalogue[name].configurable);
+const plain = Object.keys(catalogue).find((name) => !catalogue[name].configurable && catalogue[name].role !== 'configurable');
 
 const maxDifference = (a, b) => a.reduce((worst, value, n) => Math.max(worst, Math.abs(value - b[n])), 0);
 
 test('--help lists every function and output mapping, and exits 0', () => {
   const { status, stdout } = run(['--help']);
   expect(status).toBe(0);
-  for (const name of [...Object.keys(variants), ...Object.keys(outputs)]) expect(stdout).toContain(name);
+  for (const name of [...Object.keys(catalogue), ...Object.keys(outputs)]) expect(stdout).toContain(name);
 });
 
 test("the README's option table names the options --help names", () => {
@@ -101,8 +101,8 @@ describe.each([
 // One function of each kind (result type, dimension, hash), through the output that reads
 // the most of what it returns: each kind takes its own path through both backends.
 const kinds = new Map();
-for (const [variant, { returns, is3D, integerHash }] of Object.entries(variants)) {
-  const kind = `${returns} ${is3D} ${Boolean(integerHash)}`;
+for (const [variant, { returns, dimension, hash, role }] of Object.entries(catalogue)) {
+  const kind = `${returns} ${dimension} ${hash} ${role}`;
   if (!kinds.has(kind)) kinds.set(kind, [variant, results[returns].outputs.at(-1)]);
 }
 const showcase = [...kinds.values()];

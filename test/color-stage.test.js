@@ -1,7 +1,7 @@
 // The renderer's colour stage (tone and ramp) matches its CPU mirror, and a view's snippet
 // draws the same picture as the renderer with the same numbers as uniforms.
 import { afterAll, describe, expect, test } from 'vitest';
-import { createCellularRenderer, createFloatTarget, createProgramFromSources, outputsOf, ramps, variants, viewSnippetSource } from '../src/index.js';
+import { createCellularRenderer, createFloatTarget, createProgramFromSources, outputsOf, ramps, catalogue, viewSnippetSource } from '../src/index.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import * as cpu from '../src/cpu/index.js';
 import { rampColor, tone } from './color-reference.js';
@@ -49,7 +49,7 @@ describe.each(Object.keys(ramps))('the %s ramp', (ramp) => {
   });
 });
 
-test.each(Object.keys(variants))('the snippet of a %s view draws what the renderer draws', (variant) => {
+test.each(Object.keys(catalogue))('the snippet of a %s view draws what the renderer draws', (variant) => {
   const gl = webgl2();
   const output = outputsOf(variant).includes('F2-F1') ? 'F2-F1' : outputsOf(variant)[0];
   const view = { variant, output, ramp: 'magma', ...VIEW, scale: 0.037, offset: [12.3, -4.56], jitter: 0.7, z: 1.25, contrast: 1.3, invert: true };

@@ -75,7 +75,7 @@ describe.each(['cellularPeriodic2D', 'cellularPeriodic3D'])('%s', (name) => {
     expect(messageOf(() => cpu[name](p, 1, { period: [4] }))).toMatch(/period must be .* one per axis, got \[4\]/);
     expect(messageOf(() => cpu[name](p, 1, { seed: 17 }))).toMatch(/seed must be an integer in \[0, 16\], got 17/);
     expect(messageOf(() => cpu[name](p, 1, { seed: 1.5 }))).toMatch(/seed must be an integer in \[0, 16\], got 1.5/);
-    expect(messageOf(() => cpu[name](p, 1, { metric: 'taxicab' }))).toMatch(/unknown metric for .* "taxicab"; use one of euclidean, manhattan, chebyshev/);
+    expect(messageOf(() => cpu[name](p, 1, { metric: 'taxicab' }))).toMatch(/unknown metric "taxicab"; use one of euclidean, manhattan, chebyshev/);
     expect(messageOf(() => cpu[name](p, 1, { periods: [4, 4] }))).toMatch(new RegExp(`unknown option "periods" for ${name}; allowed: period, seed, metric`));
   });
 });
@@ -83,7 +83,7 @@ describe.each(['cellularPeriodic2D', 'cellularPeriodic3D'])('%s', (name) => {
 test('bruteForce checks its name and options', () => {
   expect(messageOf(() => cpu.bruteForce('cellular2DEdge', [0, 0]))).toMatch(/bruteForce: unknown function "cellular2DEdge"; use one of cellular2D, /);
   expect(messageOf(() => cpu.bruteForce(undefined, [0, 0]))).toMatch(/bruteForce: unknown function undefined/);
-  expect(messageOf(() => cpu.bruteForce('cellular2D', [0, 0], 1, { seed: 3 }))).toMatch(/unknown option "seed" for bruteForce of cellular2D; allowed: $/);
+  expect(messageOf(() => cpu.bruteForce('cellular2D', [0, 0], 1, { seed: 3 }))).toMatch(/bruteForce of cellular2D takes no options, got "seed"$/);
   expect(messageOf(() => cpu.bruteForce('cellularPeriodic2D', [0, 0], 1, { seed: 30 }))).toMatch(/seed must be an integer in \[0, 16\]/);
   expect(messageOf(() => cpu.bruteForce('cellular3D', [0, 0]))).toMatch(/cellular3D: point must have 3 coordinates/);
 });

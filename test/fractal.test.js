@@ -2,7 +2,7 @@
 // over plain, configurable and slice bases, one octave is the basis itself, the documented
 // ranges hold, and a periodic basis with an integer lacunarity still tiles.
 import { expect, test } from 'vitest';
-import { createCellularRenderer, createFloatTarget, variants } from '../src/index.js';
+import { createCellularRenderer, createFloatTarget, catalogue } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 import { f32 } from '../src/cpu/float32.js';
 import { webgl2 } from './gl.js';
@@ -25,7 +25,7 @@ function cpuBasis({ variant, output, configurable = false, metric = 'euclidean' 
   const map = mapping[output];
   if (configurable) {
     const options = { period, seed, metric };
-    const periodic = cpu[variants[variant].configurable.name];
+    const periodic = cpu[catalogue[variant].configurable];
     return (p) => map(periodic(p, jitter, options));
   }
   return (p) => map(cpu[variant](p, jitter));
@@ -68,7 +68,7 @@ test.each(CASES)('%o %o on the GPU matches the CPU reference', (options, params)
   let max = 0;
   for (let y = 0; y < SIZE; y++) {
     for (let x = 0; x < SIZE; x++) {
-      const expected = sum(basis, pointOf(x, y, variants[options.variant].is3D), { octaves, lacunarity, gain });
+      const expected = sum(basis, pointOf(x, y, catalogue[options.variant].dimension === 3), { octaves, lacunarity, gain });
       max = Math.max(max, Math.abs(pixels[(y * SIZE + x) * 4] - expected));
     }
   }

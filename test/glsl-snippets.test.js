@@ -1,19 +1,22 @@
 // The GLSL snippets as a user pastes them: self-contained, combinable, WebGL1 and WebGL2.
 import { describe, expect, test } from 'vitest';
-import * as glsl from '../src/generated/glsl.js';
+import * as snippets from '../src/generated/glsl.js';
 import { createProgramFromSources } from '../src/webgl/program.js';
-import { vertexSource } from '../src/webgl/sources.js';
-import { variants, outputs, results } from '../src/variants.js';
-import { generatedModule } from '../scripts/build-glsl.js';
-import { readFileSync } from 'node:fs';
+import { vertexSource, outputSource } from '../src/webgl/sources.js';
+import { catalogue, takesCells } from '../src/catalogue.js';
+import { outputs, results } from '../src/results.js';
+import { snippetModule, snippetSources } from '../scripts/build-glsl.js';
 import { webgl1, webgl2 } from './gl.js';
 
-const { programTemplates, ...snippets } = glsl;
 const names = Object.keys(snippets);
 
-test('src/generated/glsl.js is up to date with glsl/ (run npm run build:glsl)', () => {
-  const committed = readFileSync(new URL('../src/generated/glsl.js', import.meta.url), 'utf8');
-  expect(committed).toBe(generatedModule());
+test('the generated module holds each snippet as dist/glsl/ ships it, and each file\'s text once', () => {
+  expect({ ...snippets }).toEqual(snippetSources());
+  // cellular-hash.glsl's permute is in 11 snippets; the module holds its line once.
+  const module = snippetModule();
+  const permute = 'float cellularPermute(float x)';
+  expect(names.filter((name) => snippets[name].includes(permute)).length).toBeGreaterThan(5);
+  expect(module.split(permute).length - 1).toBe(1);
 });
 
 describe.each(names)('%s', (name) => {
@@ -39,7 +42,7 @@ describe.each(names)('%s', (name) => {
   });
 
   // The integer-hash family needs uint arithmetic: GLSL ES 3.00, WebGL2 only.
-  test.skipIf(variants[name]?.integerHash)('compiles as GLSL ES 1.00 in a WebGL1 context', () => {
+  test.skipIf(Object.hasOwn(catalogue, name) && takesCells(name))('compiles as GLSL ES 1.00 in a WebGL1 context', () => {
     const gl = webgl1();
     const fragment = `precision highp float;\n${source}\nvoid main() { gl_FragColor = vec4(0.0); }\n`;
     const shader = gl.createShader(gl.FRAGMENT_SHADER);
@@ -55,15 +58,17 @@ describe.each(names)('%s', (name) => {
 test('every snippet pasted twice into one WebGL2 shader compiles and links', () => {
   const gl = webgl2();
   // Each result reaches a float through the first output mapping its type has.
-  const calls = Object.entries(variants).map(
-    ([name, { is3D, returns }]) => `  sum += ${outputs[results[returns].outputs[0]]}(${name}(${is3D ? 'vec3(p, 0.5)' : 'p'}));`,
-  );
+  const calls = Object.entries(catalogue).map(([name, { dimension, returns, role }]) => {
+    const P = dimension === 3 ? 'vec3(p, 0.5)' : 'p';
+    const args = role === 'configurable' ? `${P}, ${dimension === 3 ? 'vec3(7.0)' : 'vec2(7.0)'}` : P;
+    return `  sum += ${outputs[results[returns].outputs[0]].glslName}(${name}(${args}));`;
+  });
   const fragment = [
     '#version 300 es',
     'precision highp float;',
     ...names.map((name) => snippets[name]),
     ...names.map((name) => snippets[name]),
-    programTemplates['outputs.glsl'],
+    outputSource(Object.keys(results)),
     'out vec4 color;',
     'void main() {',
     '  vec2 p = gl_FragCoord.xy * 0.1;',

@@ -1,7 +1,7 @@
 // The output mappings of the richer functions draw what the CPU reference computes, and an
 // output that cannot read a function is refused by name.
 import { afterAll, expect, test } from 'vitest';
-import { createCellularRenderer, createFloatTarget, CellularError, variants, outputs, results } from '../src/index.js';
+import { createCellularRenderer, createFloatTarget, CellularError, catalogue, outputs, results } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 import { webgl2 } from './gl.js';
 
@@ -12,33 +12,18 @@ const VIEW = { scale: 1 / 8, offset: [3, -7], z: 0.5, jitter: 0.9 };
 let target;
 afterAll(() => target?.dispose());
 
-// Lambert shading of F1 as a height field, as glsl/program/outputs.glsl computes it.
-function shade([gx, gy]) {
-  const n = [-0.5 * gx, -0.5 * gy, 1];
-  const light = [-1, 1, 1.5];
-  const dot = n[0] * light[0] + n[1] * light[1] + n[2] * light[2];
-  return Math.max(dot / Math.hypot(...n) / Math.hypot(...light), 0);
-}
-
-const mapping = {
-  F1: (r) => r.F[0],
-  F2: (r) => r.F[1],
-  'F2-F1': (r) => r.F[1] - r.F[0],
-  'F1*F2': (r) => r.F[0] * r.F[1],
-  value: (r) => r,
-  'cell value': (r) => r.value[0],
-  shaded: (r) => shade(r.gradF1),
-};
-
-test('every variant returns a known result type, and this test knows each output', () => {
-  for (const { returns } of Object.values(variants)) {
+test('every function returns a known result type, each output reads floats its results have', () => {
+  for (const { returns } of Object.values(catalogue)) {
     expect(Object.keys(results)).toContain(returns);
     for (const output of results[returns].outputs) expect(Object.keys(outputs)).toContain(output);
   }
-  expect(Object.keys(mapping).sort()).toEqual(Object.keys(outputs).sort());
+  for (const [name, { reads }] of Object.entries(outputs)) {
+    const readers = Object.values(results).filter((result) => reads.every((f) => result.floats.includes(f)));
+    expect(readers.length, name).toBeGreaterThan(0);
+  }
 });
 
-const pairs = Object.entries(variants)
+const pairs = Object.entries(catalogue)
   .filter(([, { returns }]) => returns !== 'vec2')
   .flatMap(([variant, { returns }]) => results[returns].outputs.map((output) => [variant, output]));
 
@@ -54,8 +39,8 @@ test.each(pairs)('%s through %s matches the CPU', (variant, output) => {
   for (let y = 0; y < SIDE; y++) {
     for (let x = 0; x < SIDE; x++) {
       const P = [(x + 0.5) * VIEW.scale + VIEW.offset[0], (y + 0.5) * VIEW.scale + VIEW.offset[1]];
-      if (variants[variant].is3D) P.push(VIEW.z);
-      const want = mapping[output](cpu[variant](P, VIEW.jitter));
+      if (catalogue[variant].dimension === 3) P.push(VIEW.z);
+      const want = cpu.outputValue(output, cpu[variant](P, VIEW.jitter));
       max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - want));
     }
   }

@@ -8,7 +8,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { afterAll, beforeAll, expect, test, vi } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
-import * as root from '../src/index.js';
+import * as library from '../src/index.js';
 import { catalogue, snippetNames } from '../src/catalogue.js';
 
 // Each test starts Node processes; on a busy two-core machine that takes seconds.
@@ -85,7 +85,7 @@ test('a Vite app bundles the root module, a ?raw .glsl file and the lean helpers
   const code = readFileSync(join(assets, bundle), 'utf8');
   // The app draws cellular2D through the lean helpers: every other snippet's code stays out.
   expect(code).toContain('vec2 cellular2D(vec2 P, float jitter)');
-  const definition = (name) => root[name].split('\n').find((line) => new RegExp(`^\\w+ ${name}\\(`).test(line));
+  const definition = (name) => library[name].split('\n').find((line) => new RegExp(`^\\w+ ${name}\\(`).test(line));
   const bundled = snippetNames.filter((name) => name !== 'cellular2D' && code.includes(definition(name)));
   expect(bundled, `${code.length} bytes bundled`).toEqual([]);
   return import(pathToFileURL(join(assets, bundle)).href).then(() => {

@@ -1,8 +1,8 @@
 // The playground's settings and view arithmetic, in Node: the URL hash stores every setting
 // exactly and rejects what it cannot use; pan and zoom move the noise as the pointer does.
 import { expect, test } from 'vitest';
-import { outputsOf, ramps, variants } from '../src/index.js';
-import { clampToLimits, defaults, hashFromSettings, limits, settingsFromHash } from '../playground/settings.js';
+import { outputsOf, ramps, catalogue } from '../src/index.js';
+import { clampToLimits, defaults, drawable, hashFromSettings, limits, settingsFromHash } from '../playground/settings.js';
 import { pan, viewTransform, zoomAbout } from '../playground/view.js';
 
 test('a hash reads back as the settings it was written from, numbers exactly', () => {
@@ -11,7 +11,7 @@ test('a hash reads back as the settings it was written from, numbers exactly', (
 });
 
 test('every function, each with every output it can show, and every ramp is a choice the hash accepts', () => {
-  for (const variant of Object.keys(variants)) {
+  for (const variant of drawable) {
     for (const output of outputsOf(variant)) {
       const { settings, ignored } = settingsFromHash(hashFromSettings({ ...defaults, variant, output }));
       expect([settings.variant, settings.output, ignored]).toEqual([variant, output, []]);
@@ -32,7 +32,7 @@ test('unknown names, out-of-range or malformed numbers are ignored and named', (
 });
 
 test('a link without jitter gets its function\'s default jitter', () => {
-  expect(settingsFromHash('#variant=cellular2x2').settings.jitter).toBe(variants.cellular2x2.defaultJitter);
+  expect(settingsFromHash('#variant=cellular2x2').settings.jitter).toBe(catalogue.cellular2x2.defaultJitter);
   expect(settingsFromHash('#variant=cellular2x2&jitter=1').settings.jitter).toBe(1);
 });
 

@@ -9,7 +9,8 @@ import { PNG } from 'pngjs';
 import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/index.js';
+import { catalogue } from '../src/index.js';
+import { drawable } from '../playground/settings.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import { settingsFromHash } from '../playground/settings.js';
 import { featureParams, featuresOf } from '../playground/features.js';
@@ -88,7 +89,7 @@ function valueAt(settings, point) {
   const { configurable, metric, fractal } = featuresOf(settings);
   const { period, seed, octaves, lacunarity, gain } = featureParams(settings);
   const F = configurable
-    ? (p) => cpu[variants[settings.variant].configurable.name](p, settings.jitter, { period, seed, metric })
+    ? (p) => cpu[catalogue[settings.variant].configurable](p, settings.jitter, { period, seed, metric })
     : (p) => cpu[settings.variant](p, settings.jitter);
   const value = (p) => OUTPUTS[settings.output](F(p));
   if (!fractal) return value(point);
@@ -106,7 +107,7 @@ async function compareWithCPU(page, picture) {
   for (let j = 1; j < picture.height; j += 7) {
     for (let i = 2; i < picture.width; i += 5) {
       const xy = [at(i, 0), at(j, 1)];
-      const expected = colorBytes(valueAt(settings, [...xy, ...(variants[settings.variant].is3D ? [f32(settings.z)] : [])]), settings);
+      const expected = colorBytes(valueAt(settings, [...xy, ...(catalogue[settings.variant].dimension === 3 ? [f32(settings.z)] : [])]), settings);
       const n = 4 * (j * picture.width + i);
       for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(picture.data[n + c] - expected[c]));
       points++;
@@ -133,7 +134,7 @@ test('loads with no console error, on a WebGL2 renderer, sized in device pixels'
 
 test('the throughput readout, after the first draws (SwiftShader compiles a shader on its first draw)', async () => {
   const { page, errors, close } = await open();
-  for (const variant of Object.keys(variants)) {
+  for (const variant of drawable) {
     for (const jitter of [0.7, 0.8, 0.9, 1]) {
       await page.evaluate((hash) => (location.hash = hash), `#variant=${variant}&jitter=${jitter}&z=0.5`);
       await drawn(page);

@@ -1,7 +1,7 @@
 // createCellularRenderer draws what the CPU reference computes, through each output mapping,
 // to a float target and to the canvas.
 import { describe, expect, test } from 'vitest';
-import { createCellularRenderer, createFloatTarget, results, variants } from '../src/index.js';
+import { createCellularRenderer, createFloatTarget, results, catalogue } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 import { webgl2 } from './gl.js';
 
@@ -10,16 +10,16 @@ const SIZE = 64;
 const VIEW = { scale: 1 / 16, offset: [3, -2], z: 0.25 };
 const mapping = { F1: ([a]) => a, F2: ([, b]) => b, 'F2-F1': ([a, b]) => b - a, 'F1*F2': ([a, b]) => a * b };
 
-function expected(variant, output, x, y, jitter = variants[variant].defaultJitter) {
+function expected(variant, output, x, y, jitter = catalogue[variant].defaultJitter) {
   const px = (x + 0.5) * VIEW.scale + VIEW.offset[0];
   const py = (y + 0.5) * VIEW.scale + VIEW.offset[1];
-  const F = cpu[variant](variants[variant].is3D ? [px, py, VIEW.z] : [px, py], jitter);
+  const F = cpu[variant](catalogue[variant].dimension === 3 ? [px, py, VIEW.z] : [px, py], jitter);
   return mapping[output](F);
 }
 
 // The functions that return vec2(F1, F2) and their outputs; test/outputs.test.js has the others.
 const distanceOutputs = results.vec2.outputs;
-const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
+const distanceVariants = Object.keys(catalogue).filter((name) => catalogue[name].returns === 'vec2');
 
 test('the test knows every output mapping of vec2(F1, F2)', () => {
   expect(Object.keys(mapping)).toEqual(distanceOutputs);

@@ -3,7 +3,7 @@
 // checked as the WebGL2 helpers check theirs.
 import { catalogue, metrics, takesCells, BRUTE_FORCE_BLOCK } from '../catalogue.js';
 import { limits, defaults } from '../limits.js';
-import { CellularError, checkChoice, checkKeys, checkNumber } from '../checks.js';
+import { CellularError, checkChoice, checkInteger, checkKeys, checkNumber } from '../checks.js';
 import { familyOf, tiledFamily } from './families.js';
 import { search2D, search3D } from './search.js';
 import { EUCLIDEAN, metricCodes } from './metric.js';
@@ -59,10 +59,8 @@ function readConfigurable(name, options) {
   if (!Array.isArray(period) || period.length !== dimension || !period.every((p) => Number.isInteger(p) && p >= min && p <= max)) {
     throw new CellularError(`${name}: period must be ${dimension} integers in [${min}, ${max}], one per axis, got ${JSON.stringify(period)}`);
   }
-  if (!Number.isInteger(seed) || seed < limits.seed.min || seed > limits.seed.max) {
-    throw new CellularError(`${name}: seed must be an integer in [${limits.seed.min}, ${limits.seed.max}], got ${JSON.stringify(seed)}`);
-  }
-  checkChoice(metric, metrics, `metric for ${name}`);
+  checkInteger(seed, `${name}: seed`, limits.seed);
+  checkChoice(metric, metrics, 'metric');
   return { family: tiledFamily(period, seed), metric: metricCodes[metric] };
 }
 

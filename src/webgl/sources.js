@@ -83,14 +83,21 @@ function functionLines(variant, { configurable = false, metric = defaults.metric
   return lines;
 }
 
-/** The GLSL function of each output mapping that reads the result type `type`. */
-function outputLines(type) {
-  const lines = results[type].outputs.includes('shaded') ? [programTemplates['shade.glsl']] : [];
-  for (const name of results[type].outputs) {
-    const { glslName, reads, glsl } = outputs[name];
-    lines.push(`float ${glslName}(${type} r) { return ${glsl(...reads.map((f) => glslFloat(type, f)))}; }`);
+/**
+ * The GLSL functions of the output mappings, one overload per result type in `types` for
+ * each mapping that reads it (cellularShade once, where a mapping needs it).
+ * @param {readonly import('../results.js').CellularResultType[]} types
+ * @returns {string}
+ */
+export function outputSource(types) {
+  const lines = types.some((type) => results[type].outputs.includes('shaded')) ? [programTemplates['shade.glsl']] : [];
+  for (const type of types) {
+    for (const name of results[type].outputs) {
+      const { glslName, reads, glsl } = outputs[name];
+      lines.push(`float ${glslName}(${type} r) { return ${glsl(...reads.map((f) => glslFloat(type, f)))}; }`);
+    }
   }
-  return lines;
+  return lines.join('\n');
 }
 
 /** cellularPart(result, part): floats 4·part to 4·part + 3 of the result's layout, padded with 0. */
@@ -106,7 +113,7 @@ function packingLines(type) {
 function valueLines(variant, output, { fractal = null, snippets }, values) {
   const { returns, dimension } = catalogue[variant];
   const basis = `${outputs[output].glslName}(CELLULAR_FUNCTION(P, jitter))`;
-  const lines = outputLines(returns);
+  const lines = [outputSource([returns])];
   if (!fractal) return [...lines, `#define CELLULAR_VALUE(P, jitter) ${basis}`];
   const { name } = fractals[fractal];
   return [
