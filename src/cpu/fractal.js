@@ -2,13 +2,9 @@
 // over any basis, rounding to float32 where the GLSL does.
 import { f32 } from './float32.js';
 import { limits, defaults } from '../limits.js';
-import { CellularError, checkKeys, checkNumber, checkPoint } from '../checks.js';
+import { CellularError, checkInteger, checkKeys, checkPoint, checkPositive } from '../checks.js';
 
-// Kept for src/webgl, which reads them here until it reads limits.js itself.
-export const FRACTAL_DEFAULTS = Object.freeze({ octaves: defaults.octaves, lacunarity: defaults.lacunarity, gain: defaults.gain });
-export const MAX_OCTAVES = limits.octaves.max;
-
-const OPTIONS = Object.keys(FRACTAL_DEFAULTS);
+const OPTIONS = ['octaves', 'lacunarity', 'gain'];
 
 function octave(value, ridged) {
   const r = f32(1 - Math.min(Math.max(value, 0), 1));
@@ -21,11 +17,9 @@ export function fractal(basis, point, options, ridged, what) {
   checkPoint(point, Array.isArray(point) && point.length === 3 ? 3 : 2, `${what}: point`);
   checkKeys(options, OPTIONS, what);
   const { octaves = defaults.octaves, lacunarity = defaults.lacunarity, gain = defaults.gain } = options;
-  if (!Number.isInteger(octaves) || octaves < limits.octaves.min || octaves > limits.octaves.max) {
-    throw new CellularError(`octaves must be an integer in [${limits.octaves.min}, ${limits.octaves.max}], got ${octaves}`);
-  }
-  checkNumber(lacunarity, `${what}: lacunarity`);
-  checkNumber(gain, `${what}: gain`);
+  checkInteger(octaves, `${what}: octaves`, limits.octaves);
+  checkPositive(lacunarity, `${what}: lacunarity`);
+  checkPositive(gain, `${what}: gain`);
   const L = f32(lacunarity);
   const G = f32(gain);
   let q = Array.from(point, f32);
