@@ -115,3 +115,17 @@ export function checkInteger(value, what, { min, max }) {
     throw new CellularError(`${what} must be an integer in [${min}, ${max}], got ${describe(value)}`);
   }
 }
+
+/**
+ * Throws unless `period` holds `dimension` integers in the period range, one per axis.
+ * @param {unknown} period
+ * @param {number} dimension
+ * @param {{ min: number, max: number }} range
+ * @param {string} what
+ */
+export function checkPeriod(period, dimension, range, what) {
+  if (!Array.isArray(period) || period.length !== dimension) {
+    throw new CellularError(`${what} must be ${dimension} integers in [${range.min}, ${range.max}], one per axis, got ${JSON.stringify(period)}`);
+  }
+  period.forEach((p, axis) => checkInteger(p, `${what}[${axis}]`, range));
+}

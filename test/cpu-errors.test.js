@@ -70,8 +70,8 @@ describe.each(['cellularPeriodic2D', 'cellularPeriodic3D'])('%s', (name) => {
   const p = pointOf(name);
 
   test('checks its options against src/limits.js', () => {
-    expect(messageOf(() => cpu[name](p, 1, { period: Array(dimension).fill(0) }))).toMatch(new RegExp(`${name}: period must be ${dimension} integers in \\[1, 289\\]`));
-    expect(messageOf(() => cpu[name](p, 1, { period: Array(dimension).fill(290) }))).toMatch(/period must be .* integers in \[1, 289\]/);
+    expect(messageOf(() => cpu[name](p, 1, { period: Array(dimension).fill(0) }))).toMatch(new RegExp(`${name}: period\\[0\\] must be an integer in \\[1, 289\\], got 0`));
+    expect(messageOf(() => cpu[name](p, 1, { period: Array(dimension).fill(290) }))).toMatch(/period\[0\] must be an integer in \[1, 289\], got 290/);
     expect(messageOf(() => cpu[name](p, 1, { period: [4] }))).toMatch(/period must be .* one per axis, got \[4\]/);
     expect(messageOf(() => cpu[name](p, 1, { seed: 17 }))).toMatch(/seed must be an integer in \[0, 16\], got 17/);
     expect(messageOf(() => cpu[name](p, 1, { seed: 1.5 }))).toMatch(/seed must be an integer in \[0, 16\], got 1.5/);

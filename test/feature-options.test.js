@@ -33,7 +33,7 @@ test('fractal is a renderer option, and must be known', () => {
 describe('render() parameters', () => {
   const gl = () => webgl2();
   test.each([
-    [{ configurable: true }, { period: [3] }, /period must be 2 integers in \[1, 289\], got \[3\]/],
+    [{ configurable: true }, { period: [3] }, /period must be 2 integers in \[1, 289\], one per axis, got \[3\]/],
     [{ configurable: true }, { period: [0, 4] }, /period\[0\] must be an integer in \[1, 289\], got 0/],
     [{ configurable: true }, { period: [4, 290] }, /period\[1\] must be an integer in \[1, 289\], got 290/],
     [{ configurable: true }, { period: [4, 2.5] }, /period\[1\] must be an integer in \[1, 289\], got 2.5/],
@@ -53,13 +53,13 @@ describe('render() parameters', () => {
 
   test('a 3D configurable renderer wants three periods', () => {
     const renderer = createCellularRenderer(gl(), { variant: 'cellular3D', configurable: true });
-    expect(() => renderer.render({ period: [4, 4] })).toThrow(/period must be 3 integers in \[1, 289\], got \[4,4\]/);
+    expect(() => renderer.render({ period: [4, 4] })).toThrow(/period must be 3 integers in \[1, 289\], one per axis, got \[4,4\]/);
     renderer.dispose();
   });
 });
 
 test('the CPU reference checks period, seed, metric and octaves too', () => {
-  expect(() => cpu.cellularPeriodic2D([0, 0], 1, { period: [0, 3] })).toThrow(/period must be 2 integers in \[1, 289\]/);
+  expect(() => cpu.cellularPeriodic2D([0, 0], 1, { period: [0, 3] })).toThrow(/period\[0\] must be an integer in \[1, 289\], got 0/);
   expect(() => cpu.cellularPeriodic3D([0, 0, 0], 1, { seed: 17 })).toThrow(/seed must be an integer in \[0, 16\], got 17/);
   expect(() => cpu.cellularPeriodic2D([0, 0], 1, { metric: 'taxicab' })).toThrow(/unknown metric "taxicab"/);
   expect(() => cpu.cellularFbm(([x]) => x, [1, 2], { octaves: 13 })).toThrow(/octaves must be an integer in \[1, 12\], got 13/);

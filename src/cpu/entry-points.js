@@ -3,7 +3,7 @@
 // checked as the WebGL2 helpers check theirs.
 import { catalogue, metrics, takesCells, BRUTE_FORCE_BLOCK } from '../catalogue.js';
 import { limits, defaults } from '../limits.js';
-import { CellularError, checkChoice, checkInteger, checkKeys, checkNumber } from '../checks.js';
+import { CellularError, checkChoice, checkInteger, checkKeys, checkNumber, checkPeriod } from '../checks.js';
 import { familyOf, tiledFamily } from './families.js';
 import { search2D, search3D } from './search.js';
 import { EUCLIDEAN, metricCodes } from './metric.js';
@@ -55,10 +55,7 @@ function readConfigurable(name, options) {
   checkKeys(options, CONFIGURABLE_OPTIONS, name);
   const { dimension } = catalogue[name];
   const { period = Array(dimension).fill(defaults.period), seed = defaults.seed, metric = defaults.metric } = options;
-  const { min, max } = limits.period;
-  if (!Array.isArray(period) || period.length !== dimension || !period.every((p) => Number.isInteger(p) && p >= min && p <= max)) {
-    throw new CellularError(`${name}: period must be ${dimension} integers in [${min}, ${max}], one per axis, got ${JSON.stringify(period)}`);
-  }
+  checkPeriod(period, dimension, limits.period, `${name}: period`);
   checkInteger(seed, `${name}: seed`, limits.seed);
   checkChoice(metric, metrics, 'metric');
   return { family: tiledFamily(period, seed), metric: metricCodes[metric] };

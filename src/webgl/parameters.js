@@ -1,7 +1,7 @@
 // The compile-time features (configurable counterpart, metric, fractal sum) and the
 // per-draw parameters they bring (period, seed, octaves, lacunarity, gain): checked before
 // any GL call, each refused where the program has no use for it.
-import { CellularError, checkChoice, checkInteger, checkPositive } from '../checks.js';
+import { CellularError, checkChoice, checkInteger, checkPeriod, checkPositive } from '../checks.js';
 import { catalogue, metrics, fractals } from '../catalogue.js';
 import { defaults, limits } from '../limits.js';
 import { drawnFunction } from './sources.js';
@@ -42,10 +42,7 @@ export function parameterNames(variant, { configurable, fractal }) {
 export function checkParameters(params, dimension) {
   const untiled = limits.period.max;
   const { period = Array(dimension).fill(untiled), seed = defaults.seed, ...fractal } = params;
-  if (!Array.isArray(period) || period.length !== dimension) {
-    throw new CellularError(`period must be ${dimension} integers in [${limits.period.min}, ${limits.period.max}], got ${JSON.stringify(period)}`);
-  }
-  period.forEach((p, axis) => checkInteger(p, `period[${axis}]`, limits.period));
+  checkPeriod(period, dimension, limits.period, 'period');
   checkInteger(seed, 'seed', limits.seed);
   const { octaves, lacunarity, gain } = { octaves: defaults.octaves, lacunarity: defaults.lacunarity, gain: defaults.gain, ...fractal };
   checkInteger(octaves, 'octaves', limits.octaves);
