@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// npm run accuracy: how often each fast function's F1 and F2 differ from the exact brute
+// npm run accuracy: how often each fast function's F1 and F2 differ from the brute
 // force over the same feature points, and by how much, on uniform random points. Prints a
 // table and writes bench/results/accuracy.json. Every function of the catalogue is
 // measured; one that returns no F1 and F2, or has no brute force of its layout, is listed

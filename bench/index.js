@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // npm run bench: times every cellular function on the GPU (headless-gl, WebGL2) and on the
-// CPU, next to a constant shader, the exact brute force, lygia's worley2 and fastnoise-lite;
+// CPU, next to a constant shader, the brute force, lygia's worley2 and fastnoise-lite;
 // writes bench/results/<date>-<machine>.json and prints the tables.
 //   --only gpu|cpu    one harness            --size N       GPU target side
 //   --repeats N       interleaved repeats    --seconds S    GPU seconds per timing

@@ -6,7 +6,7 @@ import { exactOf, formatTable, hasDistances, measure } from '../bench/accuracy.j
 
 test('every function that returns F1 and F2 has a brute force over its own feature points', () => {
   const missing = Object.keys(catalogue).filter((variant) => hasDistances(variant) && !exactOf(variant));
-  expect(missing, 'add their layouts to exactCellular2D/3D (or the Int ones) in src/cpu').toEqual([]);
+  expect(missing, 'give their layouts a CPU family (src/cpu/families.js)').toEqual([]);
 });
 
 test('counts errors where they exist and none where F1 is exact', { timeout: 60000 }, () => {

@@ -8,6 +8,7 @@ import { catalogue, snippetNames, fractals } from '../src/catalogue.js';
 import { results } from '../src/results.js';
 import { drawable } from '../playground/settings.js';
 import { helpText } from '../src/cli/arguments.js';
+import { catalogueSection } from '../bench/readme.js';
 
 const names = Object.keys(catalogue);
 const sorted = (list) => [...list].sort();
@@ -55,4 +56,8 @@ test('the README names every catalogue function and no function the catalogue la
   const mentioned = new Set(readme.match(/\bcellular[A-Z0-9]\w*/g));
   const unknown = [...mentioned].filter((word) => !snippetNames.includes(word) && !structs.includes(word));
   expect(unknown, 'README words that look like function names but are in no table').toEqual([]);
+});
+
+test('the README\'s table of every function is the catalogue\'s (npm run readme writes it)', () => {
+  expect(readme).toContain(catalogueSection());
 });
