@@ -26,7 +26,7 @@ export const hasDistances = (variant) => resultTypes[catalogue[variant].returns]
 export const distancesOf = (result) => (Array.isArray(result) ? result : result.F);
 
 /** The brute force over `variant`'s feature points, (point, jitter) => [F1, F2]; null for a function without F1 and F2. */
-export function exactOf(variant) {
+export function bruteForceOf(variant) {
   return hasDistances(variant) ? (point, jitter) => cpu.bruteForce(variant, point, jitter) : null;
 }
 
@@ -36,7 +36,7 @@ export function exactOf(variant) {
  */
 export function measure(variant, jitter, n, seed = 1) {
   const fast = cpu[variant];
-  const exact = exactOf(variant);
+  const exact = bruteForceOf(variant);
   const is3D = catalogue[variant].dimension === 3;
   const next = random(seed);
   const coordinate = () => Math.fround((next() * 2 - 1) * HALF_WIDTH);
@@ -81,7 +81,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
       results.push({ variant, note: `returns no F1, F2 (a ${catalogue[variant].returns})` });
       continue;
     }
-    if (!exactOf(variant)) {
+    if (!bruteForceOf(variant)) {
       results.push({ variant, note: 'no brute force for its layout' });
       continue;
     }

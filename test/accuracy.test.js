@@ -2,11 +2,18 @@
 // real errors: a small run, checked against what the exact-F1 argument predicts.
 import { expect, test } from 'vitest';
 import { catalogue } from '../src/catalogue.js';
-import { exactOf, formatTable, hasDistances, measure } from '../bench/accuracy.js';
+import * as cpu from '../src/cpu/index.js';
+import { cpuFloat } from '../src/results.js';
+import { bruteForceOf, formatTable, hasDistances, measure } from '../bench/accuracy.js';
 
 test('every function that returns F1 and F2 has a brute force over its own feature points', () => {
-  const missing = Object.keys(catalogue).filter((variant) => hasDistances(variant) && !exactOf(variant));
-  expect(missing, 'give their layouts a CPU family (src/cpu/families.js)').toEqual([]);
+  for (const variant of Object.keys(catalogue).filter(hasDistances)) {
+    const point = catalogue[variant].dimension === 3 ? [3.7, -1.2, 0.4] : [3.7, -1.2];
+    const [F1, F2] = bruteForceOf(variant)(point, 1);
+    const f1 = cpuFloat(cpu[variant](point, 1), 'F1');
+    expect(F1, variant).toBeLessThanOrEqual(f1);
+    expect(F2, variant).toBeGreaterThanOrEqual(F1);
+  }
 });
 
 test('counts errors where they exist and none where F1 is exact', { timeout: 60000 }, () => {
