@@ -1,7 +1,8 @@
 #!/usr/bin/env node
-// Turns glsl/ into two ES modules that git does not keep (npm install, npm test and npm pack
-// run this): src/generated/glsl.js, every snippet of the catalogue, and
-// src/generated/program.js, the WebGL2 helpers' program templates. With --files it also
+// Writes the ES modules that git does not keep (npm install, npm test and npm pack run this):
+// src/generated/glsl.js, every snippet of the catalogue; src/generated/program.js, the
+// WebGL2 helpers' program templates; and src/generated/cpu.js, the CPU function of every
+// catalogue entry, made from its descriptor and named after it. With --files it also
 // writes each snippet, self-contained, to dist/glsl/ for the package's "./glsl/*" export.
 //
 // A file whose name is a GLSL identifier (cellular2D.glsl) is a snippet; the others
@@ -12,7 +13,7 @@
 import { existsSync, readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { snippetNames } from '../src/catalogue.js';
+import { catalogue, snippetNames } from '../src/catalogue.js';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const glslDir = join(root, 'glsl');
@@ -99,6 +100,34 @@ export function programModule() {
   return lines.join('\n');
 }
 
+/** The summary of a snippet: its header's first line after "webgl-cellular: NAME, ". */
+function summary(name) {
+  const first = readFileSync(join(glslDir, `${name}.glsl`), 'utf8').split('\n')[0];
+  const prefix = `// webgl-cellular: ${name}, `;
+  if (!first.startsWith(prefix)) throw new Error(`glsl/${name}.glsl must start with "${prefix}" and a one-line summary`);
+  return first.slice(prefix.length);
+}
+
+// The callback of src/cpu/types.js for each result type, before its dimension.
+const RESULT_KINDS = { float: 'Edge', cellular2DCellResult: 'Cell', cellular3DCellResult: 'Cell', cellular2DGradResult: 'Grad', cellular3DGradResult: 'Grad' };
+
+/** The type (a callback of src/cpu/types.js) of a catalogue function on the CPU. */
+function cpuType({ role, returns, hash, dimension }) {
+  const kind = role === 'configurable' ? 'Periodic' : returns !== 'vec2' ? RESULT_KINDS[returns] : hash === 'pcg3d' ? 'IntegerDistances' : 'Distances';
+  return `${kind}${dimension}D`;
+}
+
+/** The text of src/generated/cpu.js: one export per catalogue function. */
+export function cpuModule() {
+  const lines = [HEADER, "import { distanceFunction, richFunction } from '../cpu/entry-points.js';", ''];
+  for (const [name, info] of Object.entries(catalogue)) {
+    const maker = info.returns === 'vec2' ? 'distanceFunction' : 'richFunction';
+    lines.push(`/** ${name} on the CPU: ${summary(name)} @type {import('../cpu/types.js').${cpuType(info)}} */`);
+    lines.push(`export const ${name} = ${maker}('${name}');`);
+  }
+  return lines.join('\n') + '\n';
+}
+
 /** Writes `text` to `path` only on change: tests may be importing the module while `npm pack` runs this. */
 function writeIfChanged(path, text) {
   if (!existsSync(path) || readFileSync(path, 'utf8') !== text) writeFileSync(path, text);
@@ -108,6 +137,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   mkdirSync(generatedDir, { recursive: true });
   writeIfChanged(join(generatedDir, 'glsl.js'), snippetModule());
   writeIfChanged(join(generatedDir, 'program.js'), programModule());
+  writeIfChanged(join(generatedDir, 'cpu.js'), cpuModule());
   if (process.argv.includes('--files')) {
     const out = join(root, 'dist', 'glsl');
     mkdirSync(out, { recursive: true });

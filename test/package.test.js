@@ -38,7 +38,7 @@ test('the package holds the sources, the built GLSL and types, and nothing else'
   const files = packed.files.map((file) => file.path).sort();
   const listed = execFileSync('git', ['ls-files', '--cached', '--others', '--exclude-standard', 'src'], { cwd: root, encoding: 'utf8' });
   // The generated modules are built by prepack, not kept in git.
-  const tracked = [...new Set([...listed.split('\n').filter(Boolean), 'src/generated/glsl.js', 'src/generated/program.js'])];
+  const tracked = [...new Set([...listed.split('\n').filter(Boolean), 'src/generated/glsl.js', 'src/generated/program.js', 'src/generated/cpu.js'])];
   // Built files only for what is there now: a snippet per public glsl/ file, a declaration per module.
   const snippets = readdirSync(join(root, 'glsl')).filter((file) => /^[A-Za-z_]\w*\.glsl$/.test(file));
   const declarations = tracked.filter((file) => !file.startsWith('src/cli/')).map((file) => file.replace(/^src\/(.*)\.js$/, 'dist/types/$1.d.ts'));

@@ -1,0 +1,108 @@
+// The types of the CPU reference's functions (JSDoc only): the point shapes, the options,
+// the rich results, and one callback per kind of function, which src/generated/cpu.js
+// gives each catalogue function.
+
+/** @typedef {[number, number]} Point2 P as [x, y] */
+/** @typedef {[number, number, number]} Point3 P as [x, y, z] */
+/** @typedef {{ cell: [number, number], fraction: [number, number] }} CellPoint2 P as an int32 cell and a fraction: P = cell + fraction */
+/** @typedef {{ cell: [number, number, number], fraction: [number, number, number] }} CellPoint3 */
+/** @typedef {import('../catalogue.js').CellularMetric} CellularMetric */
+
+/**
+ * @typedef {object} PeriodicOptions
+ * @property {number[]} [period] integers in limits.period, one per axis; untiled (limits.period.max) by default
+ * @property {number} [seed] an integer in limits.seed: which of 17 uncorrelated patterns; defaults.seed by default
+ * @property {CellularMetric} [metric] defaults.metric by default
+ */
+
+/**
+ * @typedef {object} CellularCellResult
+ * @property {[number, number]} F [F1, F2], equal to the plain function's bit for bit
+ * @property {number[]} nearest the nearest feature point, in P's coordinates
+ * @property {number[]} second the second-nearest feature point, in P's coordinates
+ * @property {[number, number]} value per-cell values in [0, 1) of the nearest and second cells
+ */
+
+/**
+ * @typedef {object} CellularGradResult
+ * @property {[number, number]} F [F1, F2], equal to the plain function's bit for bit
+ * @property {number[]} gradF1 the gradient of F1, a unit vector (zero where F1 = 0)
+ * @property {number[]} gradF2 the gradient of F2, a unit vector (zero where F2 = 0)
+ */
+
+/**
+ * @callback Distances2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+/**
+ * @callback Distances3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+/**
+ * @callback IntegerDistances2D
+ * @param {Point2 | CellPoint2} point [x, y] (|x|, |y| < 2^31), or an int32 cell and a fraction
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+/**
+ * @callback IntegerDistances3D
+ * @param {Point3 | CellPoint3} point [x, y, z] (each below 2^31 in size), or an int32 cell and a fraction
+ * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
+ * @returns {[number, number]} [F1, F2], float32 values
+ */
+/**
+ * @callback Periodic2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number]} [F1, F2] under the metric, float32 values
+ */
+/**
+ * @callback Periodic3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number]} [F1, F2] under the metric, float32 values
+ */
+/**
+ * @callback Cell2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularCellResult}
+ */
+/**
+ * @callback Cell3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularCellResult}
+ */
+/**
+ * @callback Edge2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {number} the distance from P to the border of its Voronoi cell
+ */
+/**
+ * @callback Edge3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {number} the distance from P to the border of its Voronoi cell
+ */
+/**
+ * @callback Grad2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularGradResult}
+ */
+/**
+ * @callback Grad3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @returns {CellularGradResult}
+ */
+
+export {};
