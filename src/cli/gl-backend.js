@@ -1,8 +1,6 @@
 // The bake command's GPU path: headless-gl (the optional package "gl"), drawing strips
 // into a float target with the library's own renderer.
-import { createCellularRenderer } from '../webgl/renderer.js';
-import { catalogue } from '../catalogue.js';
-import { createFloatTarget } from '../webgl/float-target.js';
+import { createCellularRenderer, createFloatTarget, catalogue } from '../index.js';
 import { strips } from './bake.js';
 
 /**

@@ -7,6 +7,7 @@ import { bake } from './bake.js';
 import { createCpuBackend } from './cpu-backend.js';
 import { createGLBackend, openHeadlessGL } from './gl-backend.js';
 import { encodePng, writeFileAtomically } from './png.js';
+import { CellularError } from '../checks.js';
 
 const log = (text) => process.stderr.write(`webgl-cellular: ${text}\n`);
 
@@ -47,7 +48,8 @@ main(process.argv.slice(2)).catch((error) => {
     log(`${error.message}\nRun "webgl-cellular --help" for the options.`);
     process.exitCode = 2;
   } else {
-    log(error.message);
+    // The library's errors already start with "webgl-cellular: ".
+    process.stderr.write(`${error instanceof CellularError ? error.message : `webgl-cellular: ${error.message}`}\n`);
     process.exitCode = 1;
   }
 });
