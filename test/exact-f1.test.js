@@ -5,59 +5,96 @@
 // The reference cellular2x2x2 is in the list too: its points sit symmetrically about each
 // cube's lower corner, and the 8 corners it searches always surround P, so the same
 // argument, and the same bound, holds for it.
+//
+// The points are not random: they are where a miss is likeliest (test/worst-points.js).
+// For every block in a window of cells, P sits on one face of the block and halfway between
+// the anchors on the other axes, the tight case of the headers' argument; of those, the
+// tests take the points where a float64 model puts the nearest point beyond the face
+// closest to beating the nearest point in the block. Random points (npm run accuracy counts
+// 10^6 of them per function) almost never come this close. The 2D window is the 289 x 289
+// period of cellular2x2Exact's hash, so it holds every neighbourhood that function has; the
+// 3D windows and the integer hash's are samples.
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { variants } from '../src/variants.js';
-import { randomPoints } from './random.js';
+import { worstPoints } from './worst-points.js';
 
 const BOUND_2D = 7 / 12;
 const BOUND_3D = 42 / 107;
+const POINTS = 1000; // per jitter: the lowest margins; the brute force of each costs little
+// [variant, brute force, hash family, anchor of the block's cells, bound, window of blocks]
 const cases = [
-  ['cellular2x2Exact', cpu.exactCellular2D, BOUND_2D],
-  ['cellular2x2x2Exact', cpu.exactCellular3D, BOUND_3D],
-  ['cellular2x2ExactInt', cpu.exactCellular2DInt, BOUND_2D],
-  ['cellular2x2x2ExactInt', cpu.exactCellular3DInt, BOUND_3D],
-  ['cellular2x2x2', cpu.exactCellular3D, BOUND_3D],
-  ['cellular2x2x2Int', cpu.exactCellular3DInt, BOUND_3D],
+  ['cellular2x2Exact', cpu.exactCellular2D, 'gustavson', 0.5, BOUND_2D, 289],
+  ['cellular2x2x2Exact', cpu.exactCellular3D, 'gustavson', 0.5, BOUND_3D, 24],
+  ['cellular2x2ExactInt', cpu.exactCellular2DInt, 'pcg', 0.5, BOUND_2D, 289],
+  ['cellular2x2x2ExactInt', cpu.exactCellular3DInt, 'pcg', 0.5, BOUND_3D, 24],
+  ['cellular2x2x2', cpu.exactCellular3D, 'gustavson', 0, BOUND_3D, 24],
+  ['cellular2x2x2Int', cpu.exactCellular3DInt, 'pcg', 0, BOUND_3D, 24],
 ];
+// Squared distances near 1 in float32 round by about 2^-24 each: margins within this of 0
+// are ties, which the model cannot call.
+const TIE = 2 ** -16;
+// A thousandth above the bound: where the tight case, if the hash holds it, must miss.
+const ABOVE = 1 + 2 ** -10;
 
-/** How many of n random points get an F1 other than the brute force's. */
-function wrongF1(variant, exact, jitter, n, seed) {
+/** The indices of the points where the fast search's F1 is not the brute force's. */
+function wrongF1(variant, exact, jitter, points) {
   const components = variants[variant].is3D ? 3 : 2;
   const fast = cpu[variant];
-  const points = randomPoints(seed, n, components, 0, 1000);
-  let wrong = 0;
+  const wrong = [];
   if (components === 2) {
-    for (let i = 0; i < 2 * n; i += 2) {
-      if (fast(points[i], points[i + 1], jitter)[0] !== exact(points[i], points[i + 1], jitter, variant)[0]) wrong++;
+    for (let i = 0; i < points.length; i += 2) {
+      if (fast(points[i], points[i + 1], jitter)[0] !== exact(points[i], points[i + 1], jitter, variant)[0]) wrong.push(i / 2);
     }
   } else {
-    for (let i = 0; i < 3 * n; i += 3) {
+    for (let i = 0; i < points.length; i += 3) {
       const [x, y, z] = [points[i], points[i + 1], points[i + 2]];
-      if (fast(x, y, z, jitter)[0] !== exact(x, y, z, jitter, variant)[0]) wrong++;
+      if (fast(x, y, z, jitter)[0] !== exact(x, y, z, jitter, variant)[0]) wrong.push(i / 3);
     }
   }
   return wrong;
 }
 
-test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, _, bound) => {
+test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, _, __, ___, bound) => {
   expect(variants[variant].defaultJitter).toBe(bound);
 });
 
-describe.each(cases)('%s', (variant, exact, bound) => {
-  test('F1 is exact on 10^6 random points at the bound', { timeout: 120000 }, () => {
-    const wrong = wrongF1(variant, exact, bound, 1e6, 61);
-    console.log(`${variant}, jitter ${bound.toFixed(4)} (the bound): ${wrong} wrong F1 in 10^6 points`);
-    expect(wrong).toBe(0);
+const models = {};
+/** The worst points of a case at one of its jitters; one pass of the model ranks them all. */
+function worstAt([variant, , family, anchor, bound, size], jitter) {
+  const jitters = [0.25, bound / 2, bound, bound * ABOVE, 1];
+  models[variant] ??= worstPoints({ dimensions: variants[variant].is3D ? 3 : 2, family, anchor, size, jitters, count: POINTS });
+  return models[variant][jitters.indexOf(jitter)];
+}
+
+describe.each(cases)('%s', (...spec) => {
+  const [variant, exact, , , bound] = spec;
+
+  test.each([0.25, bound / 2, bound])(`F1 is exact at the ${POINTS} worst points at jitter %f, up to the bound`, (jitter) => {
+    const { points, margins } = worstAt(spec, jitter);
+    // The headers' argument: nothing beyond the block is nearer, whatever the offsets.
+    expect(margins[0], 'the model puts a point beyond the block nearer').toBeGreaterThanOrEqual(-TIE);
+    const wrong = wrongF1(variant, exact, jitter, points);
+    expect(wrong.length, `${variant}, jitter ${jitter.toFixed(4)}: wrong F1 at ${wrong.length} of ${POINTS} points, lowest margin ${margins[0].toExponential(2)}`).toBe(0);
   });
 
-  test.each([0.25, bound / 2])('F1 is exact on 10^5 random points at jitter %d', { timeout: 60000 }, (jitter) => {
-    expect(wrongF1(variant, exact, jitter, 1e5, 67)).toBe(0);
+  test('F1 is wrong at jitter 1, above the bound, exactly where the model puts a point beyond the block nearer', () => {
+    const { points, margins } = worstAt(spec, 1);
+    const nearerOutside = margins.flatMap((margin, n) => (margin < -TIE ? [n] : []));
+    expect(nearerOutside.length).toBeGreaterThan(0);
+    const undecided = new Set(margins.flatMap((margin, n) => (Math.abs(margin) <= TIE ? [n] : [])));
+    expect(wrongF1(variant, exact, 1, points).filter((n) => !undecided.has(n))).toEqual(nearerOutside);
   });
+});
 
-  test('F1 is wrong at some points at jitter 1, above the bound', { timeout: 60000 }, () => {
-    const wrong = wrongF1(variant, exact, 1, 1e5, 71);
-    console.log(`${variant}, jitter 1: ${wrong} wrong F1 in 10^5 points`);
-    expect(wrong).toBeGreaterThan(0);
-  });
+// The tight case needs the block's nearest cells' points at their extremes away from P and
+// the outside one's at its extreme towards it. cellular2x2Exact's hash has 7 offsets per
+// axis, the extremes among them, and its period holds every neighbourhood: the case is
+// there. (The other hashes' windows come no closer than the lowest margins reported above.)
+test('cellular2x2Exact: the bound is tight: the worst point is a tie, and a thousandth above the bound F1 is wrong there', () => {
+  const spec = cases[0];
+  const [variant, exact, , , bound] = spec;
+  const { points, margins } = worstAt(spec, bound);
+  expect(Math.abs(margins[0]), `lowest margin at the bound ${margins[0].toExponential(2)}`).toBeLessThanOrEqual(TIE);
+  expect(wrongF1(variant, exact, bound * ABOVE, points.subarray(0, 2))).toEqual([0]);
 });
