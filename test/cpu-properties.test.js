@@ -15,8 +15,12 @@ describe.each(distanceVariants)('%s', (variant) => {
   const points = randomPoints(11, 20000, components, 0, 300);
   const point = (n) => points.subarray(n * components, (n + 1) * components);
 
-  test('is deterministic', () => {
-    for (let n = 0; n < 2000; n++) expect(evaluate(variant, point(n))).toEqual(evaluate(variant, point(n)));
+  test("without a jitter, uses the catalogue's default jitter", () => {
+    const { defaultJitter } = variants[variant];
+    for (let n = 0; n < 2000; n++) expect(evaluate(variant, point(n))).toEqual(evaluate(variant, point(n), defaultJitter));
+    // ...and the default is one a wrong default would be told from: F1 moves with jitter.
+    const other = defaultJitter > 0.5 ? defaultJitter / 2 : defaultJitter * 2;
+    expect(evaluate(variant, point(0), other)).not.toEqual(evaluate(variant, point(0), defaultJitter));
   });
 
   test('0 ≤ F1 ≤ F2, within the documented ranges', () => {

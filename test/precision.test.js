@@ -40,17 +40,20 @@ describe.each(names)('%s', (name) => {
 test('mod289 leaves the hash right wherever fract(P) still has a bit: |P| < 2^23', { timeout: 60000 }, () => {
   const positive = mod289Limits(1);
   const negative = mod289Limits(-1);
-  console.log('mod289 limits', JSON.stringify({ positive, negative }));
+  const limits = `mod289 limits ${JSON.stringify({ positive, negative })}`;
   // Exact remainders for 0 <= x < positive.notReduced, and for negative.notReduced < x <= 0.
-  expect(positive.notReduced).toBeGreaterThan(2 ** 23);
-  expect(negative.notReduced).toBeLessThan(-8000);
+  expect(positive.notReduced, limits).toBeGreaterThan(2 ** 23);
+  expect(negative.notReduced, limits).toBeLessThan(-8000);
   // Past those the result can be -1 or 289: congruent, so the hash stays right. It first
   // goes wrong beyond 2^23, where float32 has no fraction bits left and fract(P) is 0.
   expect(Math.fround(2 ** 23 + 0.5)).toBe(2 ** 23);
-  expect(positive.hashWrong).toBeGreaterThan(2 ** 23);
-  expect(negative.hashWrong).toBeLessThan(-(2 ** 23));
+  expect(positive.hashWrong, limits).toBeGreaterThan(2 ** 23);
+  expect(negative.hashWrong, limits).toBeLessThan(-(2 ** 23));
 });
 
-test('the integer-hash family is listed', () => {
-  expect(integerHash.length).toBeGreaterThan(0);
+// The flag picks which of the tests above a function gets; it must say what the GLSL does.
+test('integerHash marks exactly the functions whose GLSL hashes with pcg3d (cellularPcg3D)', () => {
+  const pcg = names.filter((name) => /\bcellularPcg3D\(/.test(variants[name].source));
+  expect(pcg.length).toBeGreaterThan(0);
+  expect(integerHash).toEqual(pcg);
 });
