@@ -57,8 +57,7 @@ describe.each([
       const [f1, f2] = is3D ? exact(x, y, Z, jitter) : exact(x, y, jitter);
       max = Math.max(max, Math.abs(gpu[4 * n] - f1), Math.abs(gpu[4 * n + 1] - f2));
     }
-    console.log(`${name} from ${offset}, jitter ${jitter}: ${SIDE * SIDE} pixels, max |ΔF| ${max.toExponential(2)}`);
-    expect(max).toBeLessThanOrEqual(TOLERANCE);
+    expect(max, `${name} from ${offset}, jitter ${jitter}: ${SIDE * SIDE} pixels, max |ΔF| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
   });
 
   test('gives the 3x3 function\'s F1 exactly, and an F2 never larger', () => {

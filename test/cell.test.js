@@ -36,8 +36,7 @@ describe.each(cases)('%s', (variant, plain, components) => {
       const distance = (q) => Math.hypot(...q.map((v, axis) => v - p[axis]));
       worst = Math.max(worst, Math.abs(distance(nearest) - F[0]), Math.abs(distance(second) - F[1]));
     }
-    console.log(`${variant}: ${count} points, max | |P - point| - F | ${worst.toExponential(2)}`);
-    expect(worst).toBeLessThan(2 ** -15 * Math.sqrt(components));
+    expect(worst, `${variant}: ${count} points, max | |P - point| - F | ${worst.toExponential(2)}`).toBeLessThan(2 ** -15 * Math.sqrt(components));
   });
 
   test('the cell value lies in [0, 1), is fixed per cell, and repeats with period 289', () => {
@@ -66,8 +65,8 @@ describe.each(cases)('%s', (variant, plain, components) => {
     for (const jitter of JITTERS) {
       const near = randomPoints(components * 131 + Math.abs(centre) + jitter * 10, 4096, components, centre, 8);
       const { gpu, floats, maxDelta } = compare(gl, variant, near, jitter);
-      console.log(describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta));
-      for (const delta of Object.values(maxDelta)) expect(delta).toBeLessThanOrEqual(TOLERANCE);
+      const deltas = describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta);
+      for (const delta of Object.values(maxDelta)) expect(delta, deltas).toBeLessThanOrEqual(TOLERANCE);
 
       const plainGpu = sampler(gl, plain).sample(near, { jitter });
       let differing = 0;

@@ -5,13 +5,10 @@ import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { afterAll, describe, expect, test, vi } from 'vitest';
+import { afterAll, describe, expect, test } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
 import { variants, outputs, results } from '../src/index.js';
-
-// Each test starts Node processes; on a busy two-core machine that takes seconds.
-vi.setConfig({ testTimeout: 60_000 });
 
 const COMMAND = fileURLToPath(new URL('../src/cli/main.js', import.meta.url));
 const folder = mkdtempSync(join(tmpdir(), 'webgl-cellular-cli-'));
@@ -84,8 +81,7 @@ describe.each([
     const png = readPng(file);
     expect([png.width, png.height, png.depth]).toEqual([61, 37, depth]);
     const difference = maxDifference(png.samples, expected);
-    console.log(`bake ${variant} ${output} on headless-gl: ${expected.length} pixels, max difference ${difference} of ${2 ** depth - 1}`);
-    expect(difference).toBeLessThanOrEqual(1);
+    expect(difference, `bake ${variant} ${output} on headless-gl: ${expected.length} pixels, max difference ${difference} of ${2 ** depth - 1}`).toBeLessThanOrEqual(1);
     expect(new Set(png.samples).size).toBeGreaterThan(20);
   });
 

@@ -44,8 +44,7 @@ describe.each(Object.keys(ramps))('the %s ramp', (ramp) => {
         for (let c = 0; c < 3; c++) max = Math.max(max, Math.abs(pixels[4 * (j * SIDE + i) + c] - expected[c]));
       }
     }
-    console.log(`${ramp}, contrast ${contrast}, invert ${invert}: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`);
-    expect(max).toBeLessThanOrEqual(TOLERANCE);
+    expect(max, `${ramp}, contrast ${contrast}, invert ${invert}: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
   });
 });
 
@@ -70,8 +69,7 @@ test.each(Object.keys(variants))('the snippet of a %s view draws what the render
 
   let max = 0;
   for (let n = 0; n < pixels.length; n++) max = Math.max(max, Math.abs(pixels[n] - expected[n]));
-  console.log(`${variant} snippet vs renderer: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`);
-  expect(max).toBeLessThanOrEqual(TOLERANCE);
+  expect(max, `${variant} snippet vs renderer: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
 });
 
 test('the colour options are checked before any GL call', () => {

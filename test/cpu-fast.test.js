@@ -23,7 +23,6 @@ describe.each(['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'])('fas
       const [f1, f2] = fast(...p, jitter);
       max = Math.max(max, Math.abs(f1 - r1), Math.abs(f2 - r2));
     }
-    console.log(`fast ${variant} around ${centre}, jitter ${jitter}: ${POINTS} points, max |ΔF| ${max.toExponential(2)}`);
-    expect(max).toBeLessThanOrEqual(cpu.FAST_AGREEMENT);
+    expect(max, `fast ${variant} around ${centre}, jitter ${jitter}: ${POINTS} points, max |ΔF| ${max.toExponential(2)}`).toBeLessThanOrEqual(cpu.FAST_AGREEMENT);
   });
 });

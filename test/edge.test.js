@@ -63,12 +63,11 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
         reach = Math.max(reach, cpu[plain](...point(n), jitter)[0] + 2 * found.edge);
         if (found.ring) rings++;
       }
-      console.log(
+      const summary =
         `${variant} jitter ${jitter}: ${count} points, brute force over ${2 * radius + 1}^${components} cells, max |float32 - float64| ` +
-          `${worst.toExponential(2)} (bound ${bound.toExponential(2)}); max F1 + 2 edge ${reach.toFixed(3)} ` +
-          `(the outer ring is needed above ${(2.5 - (3 / 7) * jitter).toFixed(3)}: ${rings} points)`,
-      );
-      expect(worst).toBeLessThanOrEqual(bound);
+        `${worst.toExponential(2)} (bound ${bound.toExponential(2)}); max F1 + 2 edge ${reach.toFixed(3)} ` +
+        `(the outer ring is needed above ${(2.5 - (3 / 7) * jitter).toFixed(3)}: ${rings} points)`;
+      expect(worst, summary).toBeLessThanOrEqual(bound);
     }
   });
 
@@ -97,8 +96,7 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     for (const jitter of [0.5, 1]) {
       const near = randomPoints(components * 151 + Math.abs(centre) + jitter * 10, components === 2 ? 4096 : 1024, components, centre, 8);
       const { maxDelta } = compare(gl, variant, near, jitter);
-      console.log(describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta));
-      expect(maxDelta.value).toBeLessThanOrEqual(TOLERANCE);
+      expect(maxDelta.value, describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta)).toBeLessThanOrEqual(TOLERANCE);
     }
     expect(gl.getError()).toBe(gl.NO_ERROR);
   });
@@ -116,8 +114,7 @@ test('cellular3DEdge finds a face whose points are 3 cubes apart', () => {
   const a = points.reduce((best, q) => (dot(q.delta, q.delta) < dot(best.delta, best.delta) ? q : best));
   const aroundA = points.filter((q) => q !== a && q.cell.every((v, axis) => Math.abs(v - a.cell[axis]) <= 2));
   const missing = Math.min(...aroundA.map((q) => bisectorDistance(a.delta, q.delta)));
-  console.log(`P ${P}: edge ${edge.toFixed(6)}; over the 5x5x5 cubes around the nearest point's cube: ${missing.toFixed(6)}`);
-  expect(missing - edge).toBeGreaterThan(edgeBound(3));
+  expect(missing - edge, `P ${P}: edge ${edge.toFixed(6)}; over the 5x5x5 cubes around the nearest point's cube: ${missing.toFixed(6)}`).toBeGreaterThan(edgeBound(3));
   expect(Math.abs(cpu.cellular3DEdge(...P, 1) - edge)).toBeLessThanOrEqual(edgeBound(3));
   expect(Math.abs(compare(webgl2(), 'cellular3DEdge', new Float32Array(P), 1).maxDelta.value)).toBeLessThanOrEqual(TOLERANCE);
 });
@@ -161,6 +158,5 @@ test.each([
       max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - edgeSearch(P, view.jitter, 'always').edge));
     }
   }
-  console.log(`${variant}, outer ring forced: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`);
-  expect(max).toBeLessThanOrEqual(TOLERANCE);
+  expect(max, `${variant}, outer ring forced: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
 });

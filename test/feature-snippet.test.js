@@ -41,6 +41,5 @@ test.each(CASES)('the snippet of %o %o draws what the renderer draws', (features
 
   let max = 0;
   for (let n = 0; n < pixels.length; n++) max = Math.max(max, Math.abs(pixels[n] - expected[n]));
-  console.log(`${view.variant} ${features.configurable ? features.metric : ''} ${features.fractal ?? ''} snippet vs renderer: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`);
-  expect(max).toBeLessThanOrEqual(TOLERANCE);
+  expect(max, `${view.variant} ${features.configurable ? features.metric : ''} ${features.fractal ?? ''} snippet vs renderer: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
 });

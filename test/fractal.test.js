@@ -73,8 +73,7 @@ test.each(CASES)('%o %o on the GPU matches the CPU reference', (options, params)
       max = Math.max(max, Math.abs(pixels[(y * SIZE + x) * 4] - expected));
     }
   }
-  console.log(`${options.fractal} of ${options.variant}${options.configurable ? ` (configurable, ${options.metric})` : ''} ${options.output}, ${octaves} octaves: ${SIZE * SIZE} pixels, max |Δ| ${max.toExponential(2)}`);
-  expect(max).toBeLessThanOrEqual(1e-5);
+  expect(max, `${options.fractal} of ${options.variant}${options.configurable ? ` (configurable, ${options.metric})` : ''} ${options.output}, ${octaves} octaves: ${SIZE * SIZE} pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(1e-5);
 });
 
 test.each(['fbm', 'ridged'])('%s of one octave is its basis, bit for bit, on the GPU', (fractal) => {

@@ -37,8 +37,8 @@ describe.each(distanceVariants)('%s on the GPU matches the CPU reference', (vari
       maxF1 = Math.max(maxF1, Math.abs(gpu[2 * n] - f1));
       maxF2 = Math.max(maxF2, Math.abs(gpu[2 * n + 1] - f2));
     }
-    console.log(`${variant} around ${centre}, jitter ${jitter}: ${SIDE * SIDE} points, max |ΔF1| ${maxF1.toExponential(2)}, max |ΔF2| ${maxF2.toExponential(2)}`);
-    expect(maxF1).toBeLessThanOrEqual(TOLERANCE);
-    expect(maxF2).toBeLessThanOrEqual(TOLERANCE);
+    const summary = `${variant} around ${centre}, jitter ${jitter}: ${SIDE * SIDE} points, max |ΔF1| ${maxF1.toExponential(2)}, max |ΔF2| ${maxF2.toExponential(2)}`;
+    expect(maxF1, summary).toBeLessThanOrEqual(TOLERANCE);
+    expect(maxF2, summary).toBeLessThanOrEqual(TOLERANCE);
   });
 });

@@ -72,9 +72,9 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
         worst = Math.max(worst, Math.abs((f1Plus - f1Minus) / step - gradF1[axis]), Math.abs((f2Plus - f2Minus) / step - gradF2[axis]));
       }
     }
-    console.log(`${variant}: ${used} of ${count} points away from borders, max |difference quotient - gradient| ${worst.toExponential(2)} (bound ${bound.toExponential(2)})`);
-    expect(used).toBeGreaterThan(count / 4);
-    expect(worst).toBeLessThanOrEqual(bound);
+    const summary = `${variant}: ${used} of ${count} points away from borders, max |difference quotient - gradient| ${worst.toExponential(2)} (bound ${bound.toExponential(2)})`;
+    expect(used, summary).toBeGreaterThan(count / 4);
+    expect(worst, summary).toBeLessThanOrEqual(bound);
   });
 
   test.each([0, -289, 1e4, 1e5])(`on the GPU: matches the CPU around %d, and F equals the GPU's ${plain} bit for bit`, (centre) => {
@@ -82,8 +82,8 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     for (const jitter of [0.5, 1]) {
       const near = randomPoints(components * 173 + Math.abs(centre) + jitter * 10, 4096, components, centre, 8);
       const { gpu, floats, maxDelta } = compare(gl, variant, near, jitter);
-      console.log(describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta));
-      for (const delta of Object.values(maxDelta)) expect(delta).toBeLessThanOrEqual(TOLERANCE);
+      const deltas = describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta);
+      for (const delta of Object.values(maxDelta)) expect(delta, deltas).toBeLessThanOrEqual(TOLERANCE);
       const plainGpu = sampler(gl, plain).sample(near, { jitter });
       let differing = 0;
       for (let n = 0; n < near.length / components; n++) {

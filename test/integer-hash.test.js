@@ -86,8 +86,7 @@ test('pcg3d on the GPU equals the CPU hash in all 32 bits, at cells around 0 and
   target.dispose();
   gl.deleteProgram(program);
   expect(gl.getError()).toBe(gl.NO_ERROR);
-  console.log(`pcg3d: ${compared} hash words compared, ${wrong} differ between the GPU and the CPU`);
-  expect(wrong).toBe(0);
+  expect(wrong, `pcg3d: ${compared} hash words compared, ${wrong} differ between the GPU and the CPU`).toBe(0);
 });
 
 /** SIDE² cells within HALF_WIDTH of `centre` on every axis, and fractions in [0, 1). */
@@ -128,9 +127,9 @@ describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU re
       maxF1 = Math.max(maxF1, Math.abs(gpu[2 * n] - f1));
       maxF2 = Math.max(maxF2, Math.abs(gpu[2 * n + 1] - f2));
     }
-    console.log(`${variant} around cell ${centre}, jitter ${jitter}: ${SIDE * SIDE} points, max |ΔF1| ${maxF1.toExponential(2)}, max |ΔF2| ${maxF2.toExponential(2)}`);
-    expect(maxF1).toBeLessThanOrEqual(TOLERANCE);
-    expect(maxF2).toBeLessThanOrEqual(TOLERANCE);
+    const summary = `${variant} around cell ${centre}, jitter ${jitter}: ${SIDE * SIDE} points, max |ΔF1| ${maxF1.toExponential(2)}, max |ΔF2| ${maxF2.toExponential(2)}`;
+    expect(maxF1, summary).toBeLessThanOrEqual(TOLERANCE);
+    expect(maxF2, summary).toBeLessThanOrEqual(TOLERANCE);
   });
 });
 

@@ -31,11 +31,9 @@ describe.each([2, 3])('%dD search against brute force', (axes) => {
       worstF1 = Math.max(worstF1, f1 - t1);
       worstF2 = Math.max(worstF2, f2 - t2);
     }
-    console.log(
-      `${axes}D ${metric}, jitter 1: ${COUNT[axes]} points; F1 wrong at ${missF1} (max error ${worstF1.toFixed(4)}), F2 wrong at ${missF2} (max error ${worstF2.toFixed(4)})`,
-    );
+    const summary = `${axes}D ${metric}, jitter 1: ${COUNT[axes]} points; F1 wrong at ${missF1} (max error ${worstF1.toFixed(4)}), F2 wrong at ${missF2} (max error ${worstF2.toFixed(4)})`;
     // Chebyshev F1 is exact by construction (see the GLSL header).
-    if (metric === 'chebyshev') expect(missF1).toBe(0);
+    if (metric === 'chebyshev') expect(missF1, summary).toBe(0);
   });
 });
 
@@ -99,8 +97,7 @@ test('CELLULAR_METRIC does not reach the plain functions', () => {
   target.dispose();
   gl.deleteVertexArray(vertexArray);
   gl.deleteProgram(program);
-  console.log(`plain functions beside CELLULAR_MANHATTAN: ${SIZE * SIZE} pixels, max |Δ| ${max.toExponential(2)}; Manhattan differs from Euclidean at ${manhattanDiffers}`);
-  expect(max).toBeLessThanOrEqual(1e-5);
+  expect(max, `plain functions beside CELLULAR_MANHATTAN: ${SIZE * SIZE} pixels, max |Δ| ${max.toExponential(2)}; Manhattan differs from Euclidean at ${manhattanDiffers}`).toBeLessThanOrEqual(1e-5);
   expect(manhattanDiffers).toBeGreaterThan(SIZE * SIZE * 0.9);
   expect(gl.getError()).toBe(gl.NO_ERROR);
 });

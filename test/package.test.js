@@ -5,13 +5,10 @@ import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync }
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { afterAll, beforeAll, expect, test, vi } from 'vitest';
+import { afterAll, beforeAll, expect, test } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
 import { variants } from '../src/index.js';
-
-// Each test starts Node processes; on a busy two-core machine that takes seconds.
-vi.setConfig({ testTimeout: 60_000 });
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
@@ -25,7 +22,6 @@ const inProject = (command, args) => spawnSync(command, args, { cwd: project, en
 beforeAll(() => {
   const [report] = JSON.parse(execFileSync('npm', ['pack', '--json', '--pack-destination', project], { cwd: root, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] }));
   packed = report;
-  console.log(`npm pack: ${packed.filename}, ${packed.files.length} files, ${packed.size} bytes packed, ${packed.unpackedSize} unpacked`);
   writeFileSync(join(project, 'package.json'), JSON.stringify({ name: 'consumer', private: true, type: 'module' }));
   // The runtime dependency (pngjs) comes from npm's cache when it has it; devDependencies never install.
   execFileSync('npm', ['install', join(project, packed.filename), '--prefer-offline', '--no-audit', '--no-fund', '--ignore-scripts'], { cwd: project, stdio: 'ignore' });
@@ -41,7 +37,7 @@ test('the package holds the sources, the built GLSL and types, and nothing else'
   const snippets = readdirSync(join(root, 'glsl')).filter((file) => /^[A-Za-z_]\w*\.glsl$/.test(file));
   const declarations = tracked.filter((file) => !file.startsWith('src/cli/')).map((file) => file.replace(/^src\/(.*)\.js$/, 'dist/types/$1.d.ts'));
   const expected = ['package.json', 'README.md', 'LICENSE', 'CHANGELOG.md', ...tracked, ...snippets.map((file) => `dist/glsl/${file}`), ...declarations];
-  expect(files).toEqual(expected.sort());
+  expect(files, `npm pack: ${packed.filename}, ${packed.files.length} files, ${packed.size} bytes packed, ${packed.unpackedSize} unpacked`).toEqual(expected.sort());
   for (const name of Object.keys(variants)) expect(files).toContain(`dist/glsl/${name}.glsl`);
   for (const target of [pkg.types, pkg.bin['webgl-cellular'], ...Object.values(pkg.exports).flatMap((entry) => (typeof entry === 'string' ? [entry] : Object.values(entry)))]) {
     if (!target.includes('*')) expect(files).toContain(target.replace(/^\.\//, ''));

@@ -53,8 +53,7 @@ describe.each([
       const [f1, f2] = evaluate(Array.from(points.subarray(n * axes, (n + 1) * axes)), jitter, { ...setting, metric });
       max = Math.max(max, Math.abs(gpu[2 * n] - f1), Math.abs(gpu[2 * n + 1] - f2));
     }
-    console.log(`cellularPeriodic${axes}D ${metric} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}: ${count} points, max |ΔF| ${max.toExponential(2)}`);
-    expect(max).toBeLessThanOrEqual(TOLERANCE);
+    expect(max, `cellularPeriodic${axes}D ${metric} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}: ${count} points, max |ΔF| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
   });
 });
 
@@ -122,7 +121,6 @@ describe.each([2, 3])('%dD tiles seamlessly', (axes) => {
         expect(evaluate(pairs[n][1], 1, { ...setting, metric })).toEqual(here);
         expect([gpu[2 * a], gpu[2 * a + 1]]).toEqual([gpu[2 * b], gpu[2 * b + 1]]);
       }
-      console.log(`period ${period} ${metric}: ${pairs.length} border pairs equal on the GPU and on the CPU`);
     },
   );
 });

@@ -123,8 +123,7 @@ test('loads with no console error, on a WebGL2 renderer, sized in device pixels'
     readouts: document.querySelector('#readouts').textContent,
     size: [document.querySelector('#view').width, document.querySelector('#view').height],
   }));
-  console.log(`playground readouts:\n${found.readouts}`);
-  expect(found.webgl2).toBe(true);
+  expect(found.webgl2, `playground readouts:\n${found.readouts}`).toBe(true);
   expect(found.readouts).toMatch(/^WebGL2 · \S/);
   expect(found.readouts).toMatch(/M samples\/s \((GPU timer query|wall clock: no EXT_disjoint_timer_query_webgl2 here)\)/);
   expect(found.size).toEqual([800, 500]);
@@ -140,8 +139,7 @@ test('the throughput readout, after the first draws (SwiftShader compiles a shad
       await drawn(page);
     }
     const readout = (await page.locator('#readouts').textContent()).split('\n').at(-1);
-    console.log(`throughput readout, ${variant} on a 640×360 canvas: ${readout}`);
-    expect(Number(/→ ([\d.]+) M samples\/s/.exec(readout)[1])).toBeGreaterThan(0);
+    expect(Number(/→ ([\d.]+) M samples\/s/.exec(readout)[1]), `throughput readout, ${variant} on a 640×360 canvas: ${readout}`).toBeGreaterThan(0);
   }
   expect(errors).toEqual([]);
   await close();
@@ -174,9 +172,9 @@ describe.each([
     const { page, errors, close } = await open(hash, screen);
     const picture = await canvasPixels(page);
     const [points, max] = await compareWithCPU(page, picture);
-    console.log(`${hash.split('&')[0]}: ${picture.width}×${picture.height} canvas, ${points} pixels against the CPU, max difference ${max}/255`);
-    expect(points).toBeGreaterThan(500);
-    expect(max).toBeLessThanOrEqual(TOLERANCE);
+    const summary = `${hash.split('&')[0]}: ${picture.width}×${picture.height} canvas, ${points} pixels against the CPU, max difference ${max}/255`;
+    expect(points, summary).toBeGreaterThan(500);
+    expect(max, summary).toBeLessThanOrEqual(TOLERANCE);
     expect(errors).toEqual([]);
     await close();
   }, 30_000);
@@ -193,8 +191,7 @@ test('a control changes the picture and the hash, and that URL reproduces the pi
 
   const again = await open(new URL(page.url()).hash);
   const reloaded = await canvasPixels(again.page);
-  console.log(`ramp control: the reloaded URL's picture differs from the live one by at most ${maxDifference(after, reloaded)}/255`);
-  expect(maxDifference(after, reloaded)).toBe(0);
+  expect(maxDifference(after, reloaded), "ramp control: the reloaded URL's picture against the live one, max difference /255").toBe(0);
   expect([...errors, ...again.errors]).toEqual([]);
   await again.close();
   await close();
@@ -247,8 +244,7 @@ test('dragging pans the picture under the pointer, the wheel zooms', async () =>
   const after = await canvasPixels(page);
   // GL rows count upwards too, so the picture moves by (+60, +30) canvas pixels.
   const max = maxDifference(before, after, [60, 30]);
-  console.log(`drag by (60, 30) px: the moved picture differs from the shifted old one by at most ${max}/255`);
-  expect(max).toBeLessThanOrEqual(TOLERANCE);
+  expect(max, `drag by (60, 30) px: the moved picture differs from the shifted old one by at most ${max}/255`).toBeLessThanOrEqual(TOLERANCE);
 
   // A wheel turn towards the user zooms in, about the pointer.
   await page.mouse.wheel(0, -200);
@@ -313,8 +309,7 @@ test('the copied snippet compiles and draws the same picture in a fresh WebGL2 c
   );
   const snippetPicture = { ...picture, data: new Uint8Array(Buffer.from(base64, 'base64')) };
   const max = maxDifference(picture, snippetPicture);
-  console.log(`snippet in a fresh context: ${picture.width * picture.height} pixels, max difference from the playground ${max}/255`);
-  expect(max).toBeLessThanOrEqual(TOLERANCE);
+  expect(max, `snippet in a fresh context: ${picture.width * picture.height} pixels, max difference from the playground ${max}/255`).toBeLessThanOrEqual(TOLERANCE);
   expect(errors).toEqual([]);
   await close();
 }, 30_000);
@@ -347,8 +342,7 @@ describe('PNG export', () => {
     const flipped = { ...picture, data: new Uint8Array(png.data.length) };
     for (let row = 0; row < png.height; row++) flipped.data.set(png.data.subarray(row * png.width * 4, (row + 1) * png.width * 4), (png.height - 1 - row) * png.width * 4);
     const max = maxDifference(picture, flipped);
-    console.log(`PNG export at canvas size ${png.width}×${png.height}: max difference from the canvas ${max}/255`);
-    expect(max).toBeLessThanOrEqual(1); // the float read-back is rounded to bytes here, not by the GPU
+    expect(max, `PNG export at canvas size ${png.width}×${png.height}: max difference from the canvas ${max}/255`).toBeLessThanOrEqual(1); // the float read-back is rounded to bytes here, not by the GPU
     expect(errors).toEqual([]);
     await close();
   }, 30_000);
@@ -368,9 +362,8 @@ test('after a forced context loss and restore, the picture is back and correct',
   await drawn(page);
   const after = await canvasPixels(page);
   const [points, max] = await compareWithCPU(page, after);
-  console.log(`after context restore: identical to before: ${maxDifference(before, after) === 0}; ${points} pixels against the CPU, max ${max}/255`);
-  expect(maxDifference(before, after)).toBe(0);
-  expect(max).toBeLessThanOrEqual(TOLERANCE);
+  expect(maxDifference(before, after), 'after context restore: max difference from before, /255').toBe(0);
+  expect(max, `after context restore: ${points} pixels against the CPU, max difference ${max}/255`).toBeLessThanOrEqual(TOLERANCE);
   expect(await page.locator('#message').isVisible()).toBe(false);
   await close();
 }, 30_000);

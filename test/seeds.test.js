@@ -74,15 +74,13 @@ test.each([2, 3])('%dD: F1 of any two seeds is uncorrelated, |r| < 4/√N', { ti
     }
     const worst = Math.max(...rs.map(Math.abs));
     const rms = Math.sqrt(rs.reduce((sum, r) => sum + r * r, 0) / rs.length);
-    console.log(`${dimension}D offset ${offset.slice(0, dimension)}: ${rs.length} seed pairs, N = ${N}, max |r| ${worst.toFixed(4)} < ${bound.toFixed(4)}, rms r ${rms.toFixed(4)} (1/√N = ${(1 / Math.sqrt(N)).toFixed(4)})`);
-    expect(rms).toBeLessThan(1.5 / Math.sqrt(N));
+    expect(rms, `${dimension}D offset ${offset.slice(0, dimension)}: ${rs.length} seed pairs, N = ${N}, max |r| ${worst.toFixed(4)} < ${bound.toFixed(4)}, rms r ${rms.toFixed(4)} (1/√N = ${(1 / Math.sqrt(N)).toFixed(4)})`).toBeLessThan(1.5 / Math.sqrt(N));
   }
 });
 
 test.each([2, 3])('%dD: the statistic sees a real dependence (one seed, jitter 1 against 0.8)', (dimension) => {
   const r = pearson(field(dimension, 3, OFFSETS[1]), field(dimension, 3, OFFSETS[1], 0.8));
-  console.log(`${dimension}D seed 3, jitter 1 vs 0.8: r ${r.toFixed(3)}`);
-  expect(r).toBeGreaterThan(4 / Math.sqrt(dimension === 2 ? 58 * 58 : 16 ** 3));
+  expect(r, `${dimension}D seed 3, jitter 1 vs 0.8: r ${r.toFixed(3)}`).toBeGreaterThan(4 / Math.sqrt(dimension === 2 ? 58 * 58 : 16 ** 3));
 });
 
 test('why 17 seeds: the hash itself relates rows 17·k apart, as a seed 17 apart would', () => {
@@ -97,7 +95,7 @@ test('why 17 seeds: the hash itself relates rows 17·k apart, as a seed 17 apart
   };
   const here = at(0);
   const [r51, r50] = [pearson(here, at(51)), pearson(here, at(50))];
-  console.log(`cellular2D F1 against itself moved along y, N = ${here.length}: 51 cells r ${r51.toFixed(3)}, 50 cells r ${r50.toFixed(3)}`);
-  expect(Math.abs(r51)).toBeGreaterThan(4 / Math.sqrt(here.length));
-  expect(Math.abs(r50)).toBeLessThan(4 / Math.sqrt(here.length));
+  const summary = `cellular2D F1 against itself moved along y, N = ${here.length}: 51 cells r ${r51.toFixed(3)}, 50 cells r ${r50.toFixed(3)}`;
+  expect(Math.abs(r51), summary).toBeGreaterThan(4 / Math.sqrt(here.length));
+  expect(Math.abs(r50), summary).toBeLessThan(4 / Math.sqrt(here.length));
 });

@@ -74,8 +74,8 @@ test('the ShaderMaterial draws cellular3D F1 as the CPU reference computes it', 
       worst = Math.max(worst, Math.abs(pixels[n] - expected), Math.abs(pixels[n + 1] - expected), Math.abs(pixels[n + 2] - expected));
     }
   }
-  console.log(`three.js example: ${width * height} pixels against the CPU reference, max difference ${worst}/255`);
-  expect(seen.size).toBeGreaterThan(50);
-  expect(worst).toBeLessThanOrEqual(TOLERANCE);
+  const summary = `three.js example: ${width * height} pixels against the CPU reference, max difference ${worst}/255`;
+  expect(seen.size, summary).toBeGreaterThan(50);
+  expect(worst, summary).toBeLessThanOrEqual(TOLERANCE);
   await page.close();
 }, 60_000);
