@@ -54,6 +54,21 @@ export function checkNumber(value, what, min = -Infinity, max = Infinity) {
 }
 
 /**
+ * Throws unless `point` is an array (or typed array) of `dimension` finite numbers.
+ * @param {unknown} point
+ * @param {2 | 3} dimension
+ * @param {string} what
+ */
+export function checkPoint(point, dimension, what) {
+  const shape = dimension === 2 ? '[x, y]' : '[x, y, z]';
+  if (!Array.isArray(point) && !(ArrayBuffer.isView(point) && 'length' in point)) {
+    throw new CellularError(`${what} must be an array ${shape} of ${dimension} finite numbers, got ${describe(point)}`);
+  }
+  if (point.length !== dimension) throw new CellularError(`${what} must have ${dimension} coordinates ${shape}, got ${point.length}: ${describe(Array.from(point))}`);
+  for (let axis = 0; axis < dimension; axis++) checkNumber(point[axis], `${what}[${axis}]`);
+}
+
+/**
  * Throws unless `value` is a finite number above zero.
  * @param {unknown} value
  * @param {string} what
@@ -86,4 +101,16 @@ export function checkWebGL2(gl) {
     throw new CellularError('this is a WebGL1 context; webgl-cellular needs WebGL2 (canvas.getContext("webgl2"))');
   }
   if (gl.isContextLost()) throw new CellularError('the WebGL2 context is lost; wait for "webglcontextrestored" and create the program again');
+}
+
+/**
+ * Throws unless `value` is an integer in the closed range.
+ * @param {unknown} value
+ * @param {string} what
+ * @param {{ min: number, max: number }} range
+ */
+export function checkInteger(value, what, { min, max }) {
+  if (!Number.isInteger(value) || value < min || value > max) {
+    throw new CellularError(`${what} must be an integer in [${min}, ${max}], got ${describe(value)}`);
+  }
 }

@@ -1,14 +1,14 @@
 // Properties of the CPU reference that hold for any correct cellular noise of this kind.
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/variants.js';
+import { catalogue, takesCells } from '../src/catalogue.js';
 import { random, randomPoints } from './random.js';
 
-const is3D = (variant) => variants[variant].is3D;
-const evaluate = (variant, p, jitter) => (is3D(variant) ? cpu[variant](p[0], p[1], p[2], jitter) : cpu[variant](p[0], p[1], jitter));
+const is3D = (variant) => catalogue[variant].dimension === 3;
+const evaluate = (variant, p, jitter) => cpu[variant](p, jitter);
 
 // The functions that return vec2(F1, F2); the richer ones have their own tests.
-const distanceVariants = Object.keys(variants).filter((name) => variants[name].returns === 'vec2');
+const distanceVariants = Object.keys(catalogue).filter((name) => catalogue[name].returns === 'vec2');
 
 describe.each(distanceVariants)('%s', (variant) => {
   const components = is3D(variant) ? 3 : 2;
@@ -16,7 +16,7 @@ describe.each(distanceVariants)('%s', (variant) => {
   const point = (n) => points.subarray(n * components, (n + 1) * components);
 
   test("without a jitter, uses the catalogue's default jitter", () => {
-    const { defaultJitter } = variants[variant];
+    const { defaultJitter } = catalogue[variant];
     for (let n = 0; n < 2000; n++) expect(evaluate(variant, point(n))).toEqual(evaluate(variant, point(n), defaultJitter));
     // ...and the default is one a wrong default would be told from: F1 moves with jitter.
     const other = defaultJitter > 0.5 ? defaultJitter / 2 : defaultJitter * 2;
@@ -35,7 +35,7 @@ describe.each(distanceVariants)('%s', (variant) => {
     }
   });
 
-  test.skipIf(variants[variant].integerHash)('repeats with period 289 on every axis', () => {
+  test.skipIf(takesCells(variant))('repeats with period 289 on every axis', () => {
     // Points on a 1/64 grid with |P| < 2^12 are exact in float32 before and after the shift.
     const next = random(5);
     for (let n = 0; n < 3000; n++) {
@@ -54,17 +54,17 @@ test.each([
   ['cellular2D', 2],
   ['cellular3D', 3],
 ])('%s F1 equals the brute-force F1 on 10^5 random points', { timeout: 60000 }, (variant, components) => {
-  const exact = components === 2 ? cpu.exactCellular2D : cpu.exactCellular3D;
   const points = randomPoints(23, 100000, components, 0, 400);
   let wrong = 0;
   for (let n = 0; n < 100000; n++) {
     const p = points.subarray(n * components, (n + 1) * components);
-    if (evaluate(variant, p)[0] !== exact(...p, 1, variant)[0]) wrong++;
+    if (evaluate(variant, p)[0] !== cpu.bruteForce(variant, p, 1)[0]) wrong++;
   }
   expect(wrong).toBe(0);
 });
 
-test('the brute force rejects an unknown layout', () => {
-  expect(() => cpu.exactCellular2D(0, 0, 1, 'cellular3D')).toThrow(/unknown layout "cellular3D"; use one of cellular2D, cellular2x2/);
-  expect(() => cpu.exactCellular3D(0, 0, 0, 1, 'nope')).toThrow(/unknown layout "nope"; use one of cellular3D, cellular2x2x2/);
+test('the brute force rejects a function without F1 and F2, and a point of the wrong dimension', () => {
+  expect(() => cpu.bruteForce('cellular2DEdge', [0, 0])).toThrow(/bruteForce: unknown function "cellular2DEdge"; use one of cellular2D, cellular2x2/);
+  expect(() => cpu.bruteForce('nope', [0, 0, 0])).toThrow(/unknown function "nope"/);
+  expect(() => cpu.bruteForce('cellular3D', [0, 0])).toThrow(/cellular3D: point must have 3 coordinates \[x, y, z\], got 2/);
 });

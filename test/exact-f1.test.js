@@ -16,20 +16,22 @@
 // 3D windows and the integer hash's are samples.
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { variants } from '../src/variants.js';
+import { catalogue } from '../src/catalogue.js';
 import { worstPoints } from './worst-points.js';
 
 const BOUND_2D = 7 / 12;
 const BOUND_3D = 42 / 107;
 const POINTS = 1000; // per jitter: the lowest margins; the brute force of each costs little
-// [variant, brute force, hash family, anchor of the block's cells, bound, window of blocks]
+// Blocks per axis in the window: 289, the period, in 2D; in 3D, 24^3 blocks keep the model
+// under a second.
+const WINDOW = { 2: 289, 3: 24 };
 const cases = [
-  ['cellular2x2Exact', cpu.exactCellular2D, 'gustavson', 0.5, BOUND_2D, 289],
-  ['cellular2x2x2Exact', cpu.exactCellular3D, 'gustavson', 0.5, BOUND_3D, 24],
-  ['cellular2x2ExactInt', cpu.exactCellular2DInt, 'pcg', 0.5, BOUND_2D, 289],
-  ['cellular2x2x2ExactInt', cpu.exactCellular3DInt, 'pcg', 0.5, BOUND_3D, 24],
-  ['cellular2x2x2', cpu.exactCellular3D, 'gustavson', 0, BOUND_3D, 24],
-  ['cellular2x2x2Int', cpu.exactCellular3DInt, 'pcg', 0, BOUND_3D, 24],
+  ['cellular2x2Exact', BOUND_2D],
+  ['cellular2x2x2Exact', BOUND_3D],
+  ['cellular2x2ExactInt', BOUND_2D],
+  ['cellular2x2x2ExactInt', BOUND_3D],
+  ['cellular2x2x2', BOUND_3D],
+  ['cellular2x2x2Int', BOUND_3D],
 ];
 // Squared distances near 1 in float32 round by about 2^-24 each: margins within this of 0
 // are ties, which the model cannot call.
@@ -38,43 +40,40 @@ const TIE = 2 ** -16;
 const ABOVE = 1 + 2 ** -10;
 
 /** The indices of the points where the fast search's F1 is not the brute force's. */
-function wrongF1(variant, exact, jitter, points) {
-  const components = variants[variant].is3D ? 3 : 2;
+function wrongF1(variant, jitter, points) {
+  const components = catalogue[variant].dimension;
   const fast = cpu[variant];
   const wrong = [];
-  if (components === 2) {
-    for (let i = 0; i < points.length; i += 2) {
-      if (fast(points[i], points[i + 1], jitter)[0] !== exact(points[i], points[i + 1], jitter, variant)[0]) wrong.push(i / 2);
-    }
-  } else {
-    for (let i = 0; i < points.length; i += 3) {
-      const [x, y, z] = [points[i], points[i + 1], points[i + 2]];
-      if (fast(x, y, z, jitter)[0] !== exact(x, y, z, jitter, variant)[0]) wrong.push(i / 3);
-    }
+  for (let i = 0; i < points.length; i += components) {
+    const p = Array.from(points.subarray(i, i + components));
+    if (fast(p, jitter)[0] !== cpu.bruteForce(variant, p, jitter)[0]) wrong.push(i / components);
   }
   return wrong;
 }
 
-test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, _, __, ___, bound) => {
-  expect(variants[variant].defaultJitter).toBe(bound);
+test.each(cases.filter(([variant]) => variant.includes('Exact')))('%s defaults to its bound', (variant, bound) => {
+  expect(catalogue[variant].defaultJitter).toBe(bound);
 });
 
 const models = {};
 /** The worst points of a case at one of its jitters; one pass of the model ranks them all. */
-function worstAt([variant, , family, anchor, bound, size], jitter) {
+function worstAt([variant, bound], jitter) {
   const jitters = [0.25, bound / 2, bound, bound * ABOVE, 1];
-  models[variant] ??= worstPoints({ dimensions: variants[variant].is3D ? 3 : 2, family, anchor, size, jitters, count: POINTS });
+  const { dimension, hash, points } = catalogue[variant];
+  // 'corner': the points sit about each cube's lower corner; the others about its centre.
+  const anchor = points === 'corner' ? 0 : 0.5;
+  models[variant] ??= worstPoints({ dimensions: dimension, family: hash, anchor, size: WINDOW[dimension], jitters, count: POINTS });
   return models[variant][jitters.indexOf(jitter)];
 }
 
 describe.each(cases)('%s', (...spec) => {
-  const [variant, exact, , , bound] = spec;
+  const [variant, bound] = spec;
 
   test.each([0.25, bound / 2, bound])(`F1 is exact at the ${POINTS} worst points at jitter %f, up to the bound`, (jitter) => {
     const { points, margins } = worstAt(spec, jitter);
     // The headers' argument: nothing beyond the block is nearer, whatever the offsets.
     expect(margins[0], 'the model puts a point beyond the block nearer').toBeGreaterThanOrEqual(-TIE);
-    const wrong = wrongF1(variant, exact, jitter, points);
+    const wrong = wrongF1(variant, jitter, points);
     expect(wrong.length, `${variant}, jitter ${jitter.toFixed(4)}: wrong F1 at ${wrong.length} of ${POINTS} points, lowest margin ${margins[0].toExponential(2)}`).toBe(0);
   });
 
@@ -83,7 +82,7 @@ describe.each(cases)('%s', (...spec) => {
     const nearerOutside = margins.flatMap((margin, n) => (margin < -TIE ? [n] : []));
     expect(nearerOutside.length).toBeGreaterThan(0);
     const undecided = new Set(margins.flatMap((margin, n) => (Math.abs(margin) <= TIE ? [n] : [])));
-    expect(wrongF1(variant, exact, 1, points).filter((n) => !undecided.has(n))).toEqual(nearerOutside);
+    expect(wrongF1(variant, 1, points).filter((n) => !undecided.has(n))).toEqual(nearerOutside);
   });
 });
 
@@ -93,8 +92,8 @@ describe.each(cases)('%s', (...spec) => {
 // there. (The other hashes' windows come no closer than the lowest margins reported above.)
 test('cellular2x2Exact: the bound is tight: the worst point is a tie, and a thousandth above the bound F1 is wrong there', () => {
   const spec = cases[0];
-  const [variant, exact, , , bound] = spec;
+  const [variant, bound] = spec;
   const { points, margins } = worstAt(spec, bound);
   expect(Math.abs(margins[0]), `lowest margin at the bound ${margins[0].toExponential(2)}`).toBeLessThanOrEqual(TIE);
-  expect(wrongF1(variant, exact, bound * ABOVE, points.subarray(0, 2))).toEqual([0]);
+  expect(wrongF1(variant, bound * ABOVE, points.subarray(0, 2))).toEqual([0]);
 });

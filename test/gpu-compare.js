@@ -1,6 +1,6 @@
 // Samples a function on the GPU and on the CPU reference at the same float32 points, and
 // measures how far apart each named float of the result is.
-import { createCellularSampler, variants } from '../src/index.js';
+import { createCellularSampler, catalogue } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 
 /** The float that a name from `results[type].floats` ('F1', 'nearest.x', 'value') names in a CPU result. */
@@ -35,12 +35,12 @@ export function disposeSamplers() {
 export function compare(gl, variant, points, jitter) {
   const gpuSampler = sampler(gl, variant);
   const { floats } = gpuSampler;
-  const components = variants[variant].is3D ? 3 : 2;
+  const components = catalogue[variant].dimension;
   const gpu = gpuSampler.sample(points, { jitter });
   const maxDelta = Object.fromEntries(floats.map((name) => [name, 0]));
   const cpuResults = [];
   for (let n = 0; n < points.length / components; n++) {
-    const result = cpu[variant](...points.subarray(n * components, (n + 1) * components), jitter);
+    const result = cpu[variant](points.subarray(n * components, (n + 1) * components), jitter);
     cpuResults.push(result);
     floats.forEach((name, f) => {
       maxDelta[name] = Math.max(maxDelta[name], Math.abs(gpu[n * floats.length + f] - pick(result, name)));

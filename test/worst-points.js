@@ -14,17 +14,18 @@ const FIVE_TWELFTHS = f32(5 / 12);
 const hash = new Uint32Array(3);
 
 /**
- * Each hash family's feature-point offset at jitter 1 for the cell `r` steps from P's cell,
- * written into `out`, hashed as the searches hash it: Gustavson's permutation hash chains
- * mod289(floor(P)) + r axis by axis; pcg3d hashes the integer cell floor(P) + r.
+ * Each hash family's (the catalogue's `hash`) feature-point offset at jitter 1 for the cell
+ * `r` steps from P's cell, written into `out`, hashed as the searches hash it: the
+ * permutation polynomial chains mod289(floor(P)) + r axis by axis; pcg3d hashes the integer
+ * cell floor(P) + r.
  */
 export const families = {
-  gustavson(P, r, out) {
+  mod289(P, r, out) {
     let h = permute(f32(mod289(Math.floor(P[0])) + r[0]));
     for (let axis = 1; axis < P.length; axis++) h = permute(f32(f32(h + mod289(Math.floor(P[axis]))) + r[axis]));
     (P.length === 2 ? centredOffset2D : offset3D)(h, out);
   },
-  pcg(P, r, out) {
+  pcg3d(P, r, out) {
     pcg3d((Math.floor(P[0]) + r[0]) | 0, (Math.floor(P[1]) + r[1]) | 0, P.length === 3 ? (Math.floor(P[2]) + r[2]) | 0 : 0, hash);
     for (let axis = 0; axis < 2; axis++) out[axis] = f32(f32(unit(hash[axis]) * SIX_SEVENTHS) - THREE_SEVENTHS);
     if (P.length === 3) out[2] = f32(f32(unit(hash[2]) * FIVE_SIXTHS) - FIVE_TWELFTHS);
