@@ -22,7 +22,6 @@ describe.each(Object.keys(cpu.fastFunctions))('fast %s agrees with the float32 r
       const [f1, f2] = fast(p, jitter);
       max = Math.max(max, Math.abs(f1 - r1), Math.abs(f2 - r2));
     }
-    console.log(`fast ${variant} around ${centre}, jitter ${jitter}: ${POINTS} points, max |ΔF| ${max.toExponential(2)}`);
-    expect(max).toBeLessThanOrEqual(cpu.FAST_AGREEMENT);
+    expect(max, `fast ${variant} around ${centre}, jitter ${jitter}: ${POINTS} points, max |ΔF| ${max.toExponential(2)}`).toBeLessThanOrEqual(cpu.FAST_AGREEMENT);
   });
 });
