@@ -1,7 +1,12 @@
 // The ranges and defaults every entry point checks against: the CPU reference, the WebGL2
 // helpers, the command line and the playground all read them from here.
 
-/** The closed range [min, max] a number must lie in. */
+/**
+ * The closed range [min, max] a number must lie in.
+ * @param {number} min
+ * @param {number} max
+ * @returns {Readonly<{ min: number, max: number }>}
+ */
 const range = (min, max) => Object.freeze({ min, max });
 
 /** What each number the functions and helpers take may be. */

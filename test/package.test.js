@@ -112,6 +112,7 @@ test('the declarations of the public modules name no `any`', () => {
   };
   visit(join(installed, pkg.exports['.'].types));
   visit(join(installed, pkg.exports['./cpu'].types));
+  visit(join(installed, pkg.exports['./webgl'].types));
   const code = (text) => text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm, '');
   const loose = [...seen].flatMap(([file, text]) => code(text).split('\n').filter((line) => /\bany\b/.test(line)).map((line) => `${file.slice(installed.length + 1)}: ${line.trim()}`));
   expect(seen.size).toBeGreaterThan(5);

@@ -15,7 +15,11 @@ import { cellularGrad } from './gradient.js';
 // P's cell in [0..2], its fraction in [3..5]; the calls are synchronous, so one will do.
 const split = new Float64Array(6);
 
-/** Checks jitter against limits.jitter. */
+/**
+ * Checks jitter against limits.jitter.
+ * @param {unknown} jitter
+ * @param {string} what the function, for messages
+ */
 export function checkJitter(jitter, what) {
   const { min, max } = limits.jitter;
   // NaN and non-numbers fail the comparisons, so only a bad jitter goes to checkNumber, which says why.
@@ -64,6 +68,7 @@ function readConfigurable(name, options) {
 /**
  * The function `name` of a vec2-returning descriptor: P (and, if configurable, options) to [F1, F2].
  * @param {import('../catalogue.js').CellularFunction} name
+ * @returns {(point: import('./types.js').Point2 | import('./types.js').Point3 | import('./types.js').CellPoint2 | import('./types.js').CellPoint3, jitter?: number, options?: import('./types.js').PeriodicOptions) => [number, number]}
  */
 export function distanceFunction(name) {
   const facts = FACTS.get(name);
@@ -93,6 +98,7 @@ const RICH = {
 /**
  * The function `name` of a cell, edge or gradient descriptor: P to its result.
  * @param {import('../catalogue.js').CellularFunction} name
+ * @returns {(point: import('./types.js').Point2 | import('./types.js').Point3, jitter?: number) => number | import('./types.js').CellularCellResult | import('./types.js').CellularGradResult}
  */
 export function richFunction(name) {
   const facts = FACTS.get(name);
