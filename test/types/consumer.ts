@@ -14,6 +14,7 @@ import {
   type CellularFunction,
   type FloatTarget,
 } from 'webgl-cellular';
+import { createCellularRenderer as createLeanRenderer, snippetsNeeded } from 'webgl-cellular/webgl';
 import { cellular3D as cellular3DOnCpu, cellular2DInt as cellular2DIntOnCpu, bruteForce } from 'webgl-cellular/cpu';
 
 const snippet: string = cellular2D;
@@ -34,6 +35,12 @@ function draw(gl: WebGL2RenderingContext): Float32Array {
   return pixels;
 }
 
+// The lean helpers take the snippets they draw.
+function drawLean(gl: WebGL2RenderingContext): CellularRenderer {
+  const needed: string[] = snippetsNeeded('cellular2D', { fractal: 'fbm' });
+  return createLeanRenderer(gl, { variant: 'cellular2D', snippets: { cellular2D }, output: needed.length > 1 ? 'F1' : 'F2' });
+}
+
 function sample(gl: WebGL2RenderingContext): Float32Array {
   const sampler: CellularSampler = createCellularSampler(gl, { variant: 'cellular2x2' });
   return sampler.sample(new Float32Array([0.5, 0.5, 3, 4]), { jitter: 0.8 });
@@ -50,6 +57,8 @@ function misuse(gl: WebGL2RenderingContext) {
   cellular2DIntOnCpu({ cell: [1, 2], fraction: [0.5] });
   // @ts-expect-error: not a catalogue function
   bruteForce('cellular4D', [0.5, 0.5]);
+  // @ts-expect-error: snippets are GLSL strings by name
+  createLeanRenderer(gl, { variant: 'cellular2D', snippets: [cellular2D] });
   // @ts-expect-error: points are a Float32Array
   createCellularSampler(gl).sample([0.5, 0.5]);
 }
