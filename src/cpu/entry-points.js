@@ -68,7 +68,7 @@ function readConfigurable(name, options) {
 /**
  * The function `name` of a vec2-returning descriptor: P (and, if configurable, options) to [F1, F2].
  * @param {import('../catalogue.js').CellularFunction} name
- * @returns {(point: import('./types.js').Point2 | import('./types.js').Point3 | import('./types.js').CellPoint2 | import('./types.js').CellPoint3, jitter?: number, options?: import('./types.js').PeriodicOptions) => [number, number]}
+ * @returns {(point: import('./types.js').Point2 | import('./types.js').Point3 | import('./types.js').SplitPoint2 | import('./types.js').SplitPoint3, jitter?: number, options?: import('./types.js').PeriodicOptions) => [number, number]}
  */
 export function distanceFunction(name) {
   const facts = FACTS.get(name);

@@ -9,8 +9,8 @@ export * from '../generated/cpu.js';
 
 /** @typedef {import('./types.js').Point2} Point2 */
 /** @typedef {import('./types.js').Point3} Point3 */
-/** @typedef {import('./types.js').CellPoint2} CellPoint2 */
-/** @typedef {import('./types.js').CellPoint3} CellPoint3 */
+/** @typedef {import('./types.js').SplitPoint2} SplitPoint2 */
+/** @typedef {import('./types.js').SplitPoint3} SplitPoint3 */
 /** @typedef {import('./types.js').PeriodicOptions} PeriodicOptions */
 /** @typedef {import('./types.js').CellularCellResult} CellularCellResult */
 /** @typedef {import('./types.js').CellularGradResult} CellularGradResult */

@@ -8,7 +8,7 @@ import { CellularError, checkPoint } from '../checks.js';
 const INT32 = 2 ** 31;
 
 /**
- * @typedef {object} CellPoint P as an int32 cell and a fraction inside it: P = cell + fraction
+ * @typedef {object} SplitPoint P as an int32 cell and a fraction inside it: P = cell + fraction
  * @property {number[]} cell integers in [-2^31, 2^31)
  * @property {number[]} fraction finite numbers, usually in [0, 1)
  */
@@ -25,15 +25,15 @@ function isPlainPoint(point, dimension) {
 
 /**
  * Checks `point` and writes its cell into out[0..2] and its fraction into out[3..5].
- * @param {unknown} point [x, y], [x, y, z], or with `takesCells` a CellPoint
+ * @param {unknown} point [x, y], [x, y, z], or with `takesCells` a SplitPoint
  * @param {2 | 3} dimension
- * @param {boolean} takesCells whether a CellPoint is allowed
+ * @param {boolean} takesCells whether a SplitPoint is allowed
  * @param {string} what the function, for messages
  * @param {Float64Array} out
  */
 export function readPoint(point, dimension, takesCells, what, out) {
   if (takesCells && point !== null && typeof point === 'object' && !Array.isArray(point) && !ArrayBuffer.isView(point)) {
-    const { cell, fraction, ...rest } = /** @type {CellPoint} */ (point);
+    const { cell, fraction, ...rest } = /** @type {SplitPoint} */ (point);
     const extra = Object.keys(rest);
     if (extra.length > 0) throw new CellularError(`unknown key "${extra[0]}" in ${what}'s point; allowed: cell, fraction`);
     checkPoint(cell, dimension, `${what}: point.cell`);

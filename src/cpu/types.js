@@ -4,8 +4,8 @@
 
 /** @typedef {[number, number]} Point2 P as [x, y] */
 /** @typedef {[number, number, number]} Point3 P as [x, y, z] */
-/** @typedef {{ cell: [number, number], fraction: [number, number] }} CellPoint2 P as an int32 cell and a fraction: P = cell + fraction */
-/** @typedef {{ cell: [number, number, number], fraction: [number, number, number] }} CellPoint3 */
+/** @typedef {{ cell: [number, number], fraction: [number, number] }} SplitPoint2 P as an int32 cell and a fraction: P = cell + fraction */
+/** @typedef {{ cell: [number, number, number], fraction: [number, number, number] }} SplitPoint3 */
 /** @typedef {import('../catalogue.js').CellularMetric} CellularMetric */
 
 /**
@@ -44,13 +44,13 @@
  */
 /**
  * @callback IntegerDistances2D
- * @param {Point2 | CellPoint2} point [x, y] (|x|, |y| < 2^31), or an int32 cell and a fraction
+ * @param {Point2 | SplitPoint2} point [x, y] (|x|, |y| < 2^31), or an int32 cell and a fraction
  * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
  * @returns {[number, number]} [F1, F2], float32 values
  */
 /**
  * @callback IntegerDistances3D
- * @param {Point3 | CellPoint3} point [x, y, z] (each below 2^31 in size), or an int32 cell and a fraction
+ * @param {Point3 | SplitPoint3} point [x, y, z] (each below 2^31 in size), or an int32 cell and a fraction
  * @param {number} [jitter] in limits.jitter; the function's catalogue defaultJitter if left out
  * @returns {[number, number]} [F1, F2], float32 values
  */
