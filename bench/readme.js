@@ -89,8 +89,10 @@ beaten by the block cell beside it: at least 1 − 2r farther in squared distanc
 block's edge, at most 2r nearer along the other axis. So F1 is exact whenever
 r ≤ 1/4, that is jitter ≤ 7/12, and the bound is tight. In 3D the same argument gives
 rx + ry + rz ≤ 1/2: \`cellular2x2x2Exact\` (\`cellular3D\`'s points) is exact for jitter ≤ 42/107.
-The test (\`test/exact-f1.test.js\`) finds no wrong F1 in 10⁶ random points at the bound,
-and wrong ones at jitter 1. The reference \`cellular2x2x2\` turns out to be exact to the same
+The test (\`test/exact-f1.test.js\`) ranks the points where the argument is tight (on a block
+face, halfway between anchors; the whole period in 2D, 24³ blocks in 3D) by how near a point
+outside the block comes, and checks the 1000 nearest at each jitter: F1 equals the brute force
+up to the bound, and at jitter 1 it is wrong exactly where an outside point is nearer. The reference \`cellular2x2x2\` turns out to be exact to the same
 bound: its points sit symmetrically about each cube's corner, and the 8 corners it searches
 always surround P. The reference \`cellular2x2\` has no such bound: its points lean toward
 one corner of their cell.
