@@ -7,7 +7,8 @@
 // would give at the nearest float32 point, only without its rounding.
 import { permute } from './float32.js';
 import { familyOf, TABLE_ORIGIN } from './families.js';
-import { readPoint } from './point.js';
+import { isPlainPoint } from './point.js';
+import { checkPoint } from '../checks.js';
 import { checkJitter } from './entry-points.js';
 import { catalogue } from '../catalogue.js';
 
@@ -131,13 +132,17 @@ if (familyOf('cellular3D') !== CENTRED || familyOf('cellular2x2x2').offsetX !== 
 }
 const ANCHOR_3D = { cellular3D: familyOf('cellular3D').anchor, cellular2x2x2: familyOf('cellular2x2x2').anchor };
 
-const point = new Float64Array(6);
+/** What the fast twins read of the catalogue, once: a lookup per call would cost more than a 2×2 search. */
+const facts = (name) => ({ label: `fast ${name}`, dimension: catalogue[name].dimension, ...catalogue[name].block });
+const FACTS_2D = facts('cellular2D');
+const FACTS_2X2 = facts('cellular2x2');
+const FACTS_3D = facts('cellular3D');
+const FACTS_2X2X2 = facts('cellular2x2x2');
 
-/** Checks the arguments of the fast twin of `name` and returns P's coordinates, unrounded. */
-function read(name, p, jitter) {
-  readPoint(p, catalogue[name].dimension, false, `fast ${name}`, point);
-  checkJitter(jitter, `fast ${name}`);
-  return p;
+/** Checks the arguments of a fast twin; P is used as given, unrounded. */
+function check({ label, dimension }, p, jitter) {
+  if (!isPlainPoint(p, dimension)) checkPoint(p, dimension, `${label}: point`);
+  checkJitter(jitter, label);
 }
 
 /**
@@ -147,9 +152,8 @@ function read(name, p, jitter) {
  * @returns {[number, number]} [F1, F2]
  */
 export function fastCellular2D(p, jitter = catalogue.cellular2D.defaultJitter) {
-  const [x, y] = read('cellular2D', p, jitter);
-  const { from, to } = catalogue.cellular2D.block;
-  return search2D(x, y, jitter, CENTRED_X, CENTRED_Y, from, to);
+  check(FACTS_2D, p, jitter);
+  return search2D(p[0], p[1], jitter, CENTRED_X, CENTRED_Y, FACTS_2D.from, FACTS_2D.to);
 }
 
 /**
@@ -159,9 +163,8 @@ export function fastCellular2D(p, jitter = catalogue.cellular2D.defaultJitter) {
  * @returns {[number, number]} [F1, F2]
  */
 export function fastCellular2x2(p, jitter = catalogue.cellular2x2.defaultJitter) {
-  const [x, y] = read('cellular2x2', p, jitter);
-  const { from, to } = catalogue.cellular2x2.block;
-  return search2D(x, y, jitter, SHIFTED_X, SHIFTED_Y, from, to);
+  check(FACTS_2X2, p, jitter);
+  return search2D(p[0], p[1], jitter, SHIFTED_X, SHIFTED_Y, FACTS_2X2.from, FACTS_2X2.to);
 }
 
 /**
@@ -171,8 +174,8 @@ export function fastCellular2x2(p, jitter = catalogue.cellular2x2.defaultJitter)
  * @returns {[number, number]} [F1, F2]
  */
 export function fastCellular3D(p, jitter = catalogue.cellular3D.defaultJitter) {
-  const [x, y, z] = read('cellular3D', p, jitter);
-  return search3D(x, y, z, jitter, ANCHOR_3D.cellular3D, THREE);
+  check(FACTS_3D, p, jitter);
+  return search3D(p[0], p[1], p[2], jitter, ANCHOR_3D.cellular3D, THREE);
 }
 
 /**
@@ -182,8 +185,8 @@ export function fastCellular3D(p, jitter = catalogue.cellular3D.defaultJitter) {
  * @returns {[number, number]} [F1, F2]
  */
 export function fastCellular2x2x2(p, jitter = catalogue.cellular2x2x2.defaultJitter) {
-  const [x, y, z] = read('cellular2x2x2', p, jitter);
-  return search3D(x, y, z, jitter, ANCHOR_3D.cellular2x2x2, TWO);
+  check(FACTS_2X2X2, p, jitter);
+  return search3D(p[0], p[1], p[2], jitter, ANCHOR_3D.cellular2x2x2, TWO);
 }
 
 /** The fast float64 twin of each catalogue function that has one, by the catalogue name. */

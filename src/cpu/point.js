@@ -14,7 +14,7 @@ const INT32 = 2 ** 31;
  */
 
 /** The common case, tested first since it is on every call's path: an array of `dimension` finite numbers. */
-function isPlainPoint(point, dimension) {
+export function isPlainPoint(point, dimension) {
   if (!Array.isArray(point) || point.length !== dimension) return false;
   for (let axis = 0; axis < dimension; axis++) {
     const x = point[axis];
