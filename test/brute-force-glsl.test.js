@@ -1,12 +1,15 @@
 // The brute-force GLSL (cellular2DBruteForce, cellular3DBruteForce) matches the CPU's exact search, and the 3x3
-// functions' F1 matches its F1: the bench's "exact" rows compute what they claim.
+// functions' F1 matches its F1: the bench's "exact" rows compute what they claim. This file is
+// where the brute forces are compared with the CPU (gpu-vs-cpu.test.js leaves them out):
+// through the sampler at random points, and drawn as the bench draws them.
 import { afterAll, describe, expect, test } from 'vitest';
-import { createFloatTarget, createProgramFromSources } from '../src/index.js';
+import { catalogue, createFloatTarget, createProgramFromSources } from '../src/index.js';
 import { cellular2DBruteForce, cellular3DBruteForce, cellular2D, cellular3D } from '../src/generated/glsl.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import * as cpu from '../src/cpu/index.js';
 import { benchFragment } from '../bench/gpu-programs.js';
 import { webgl2 } from './gl.js';
+import { compare, disposeSamplers, expectAgreement, pointsAround } from './gpu-compare.js';
 
 const SIDE = 64;
 const SCALE = 1 / 16; // a power of two: P = pixel centre × scale + offset rounds once, as on the CPU
@@ -16,6 +19,21 @@ const f32 = Math.fround;
 
 let target;
 afterAll(() => target?.dispose());
+afterAll(disposeSamplers);
+
+// Through the sampler, as gpu-vs-cpu.test.js compares the noise functions: the same centres,
+// jitters and the default point count: the 3D brute force searches 125 cells a point, yet
+// a case takes 0.3 to 0.7 s on a two-core machine (most of it the CPU reference), which
+// 30 cases can afford.
+const bruteForces = Object.keys(catalogue).filter((name) => catalogue[name].role === 'brute force');
+describe.each(bruteForces)('%s on the GPU matches the CPU reference', (variant) => {
+  const { dimension: components, defaultJitter } = catalogue[variant];
+  const cases = [0, 289, -289, 1e4, 1e5].flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
+  test.each(cases)('around %d, jitter %d', (centre, jitter) => {
+    const points = pointsAround(Math.abs(centre) * 7 + jitter * 1000 + components, components, centre);
+    expectAgreement(compare(webgl2(), variant, points, { jitter }), `${variant} around ${centre}, jitter ${jitter}`, TOLERANCE);
+  });
+});
 
 /** vec4(F1, F2, 0, 1) of `call` at every pixel of the target. */
 function render(source, call, is3D, offset, jitter) {

@@ -7,7 +7,7 @@ import { createFloatTarget, createProgramFromSources, renderProgramSources } fro
 import { webgl2 } from './gl.js';
 import { randomPoints } from './random.js';
 import { bisectorDistance, exactEdge, featureDeltas } from './voronoi.js';
-import { compare, describeDeltas, disposeSamplers } from './gpu-compare.js';
+import { compare, disposeSamplers, expectAgreement, pointsAround } from './gpu-compare.js';
 
 const TOLERANCE = 1e-5;
 afterAll(disposeSamplers);
@@ -90,12 +90,16 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     }
   });
 
+  // Points: 4,096 (2D) and 1,024 (3D) a case, not the default 65,536: the edge is a second
+  // search over 5 × 5 (5 × 5 × 5) cells after the 3 × 3 one, on the GPU and on the CPU, so a
+  // 3D point costs about 150 cells' work; at the default count these 8 tests would take
+  // about 50 s on llvmpipe (0.15 s a test now, scaled by 16 in 2D and 64 in 3D). Its F1 is cellular2D's/3D's, compared at the default count
+  // in gpu-vs-cpu.test.js.
   test.each([0, -289, 1e4, 1e5])('on the GPU matches the CPU around %d', { timeout: 30000 }, (centre) => {
     const gl = webgl2();
     for (const jitter of [0.5, 1]) {
-      const near = randomPoints(components * 151 + Math.abs(centre) + jitter * 10, components === 2 ? 4096 : 1024, components, centre, 8);
-      const { maxDelta } = compare(gl, variant, near, jitter);
-      expect(maxDelta.value, describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta)).toBeLessThanOrEqual(TOLERANCE);
+      const near = pointsAround(components * 151 + Math.abs(centre) + jitter * 10, components, centre, components === 2 ? 4096 : 1024);
+      expectAgreement(compare(gl, variant, near, { jitter }), `${variant} around ${centre}, jitter ${jitter}`, TOLERANCE);
     }
     expect(gl.getError()).toBe(gl.NO_ERROR);
   });
@@ -115,7 +119,7 @@ test('cellular3DEdge finds a face whose points are 3 cubes apart', () => {
   const missing = Math.min(...aroundA.map((q) => bisectorDistance(a.delta, q.delta)));
   expect(missing - edge, `P ${P}: edge ${edge.toFixed(6)}; over the 5x5x5 cubes around the nearest point's cube: ${missing.toFixed(6)}`).toBeGreaterThan(edgeBound(3));
   expect(Math.abs(cpu.cellular3DEdge(P, 1) - edge)).toBeLessThanOrEqual(edgeBound(3));
-  expect(Math.abs(compare(webgl2(), 'cellular3DEdge', new Float32Array(P), 1).maxDelta.value)).toBeLessThanOrEqual(TOLERANCE);
+  expectAgreement(compare(webgl2(), 'cellular3DEdge', new Float32Array(P), { jitter: 1 }), `cellular3DEdge at P ${P}`, TOLERANCE);
 });
 
 // The outer ring is searched only where the bound asks for it, which no test point reaches;

@@ -6,9 +6,10 @@ import { f32 } from '../src/cpu/float32.js';
 import { webgl2 } from './gl.js';
 import { randomPoints } from './random.js';
 import { exactEdge } from './voronoi.js';
-import { compare, describeDeltas, disposeSamplers, sampler } from './gpu-compare.js';
+import { compare, disposeSamplers, expectAgreement, pointsAround, sampler } from './gpu-compare.js';
 
 const TOLERANCE = 1e-5;
+const JITTERS = [0.5, 1];
 afterAll(disposeSamplers);
 
 const u = 2 ** -24; // float32's unit roundoff
@@ -77,19 +78,25 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     expect(worst, summary).toBeLessThanOrEqual(bound);
   });
 
+  // Points: 4,096 a case, not the default 65,536. F1 and F2 here are the plain function's
+  // bit for bit (asserted below, and on the CPU above), and the plain function is compared
+  // at the default count in gpu-vs-cpu.test.js; these cases add the other floats, which a
+  // point's two draws and a CPU result object make dearer: at 65,536 points these 8 tests take
+  // about 9 s on llvmpipe instead of 1.4 s.
   test.each([0, -289, 1e4, 1e5])(`on the GPU: matches the CPU around %d, and F equals the GPU's ${plain} bit for bit`, (centre) => {
     const gl = webgl2();
-    for (const jitter of [0.5, 1]) {
-      const near = randomPoints(components * 173 + Math.abs(centre) + jitter * 10, 4096, components, centre, 8);
-      const { gpu, floats, maxDelta } = compare(gl, variant, near, jitter);
-      const deltas = describeDeltas(`${variant} around ${centre}, jitter ${jitter}`, near.length / components, maxDelta);
-      for (const delta of Object.values(maxDelta)) expect(delta, deltas).toBeLessThanOrEqual(TOLERANCE);
+    for (const jitter of JITTERS) {
+      const near = pointsAround(components * 173 + Math.abs(centre) + jitter * 10, components, centre, 4096);
+      const comparison = compare(gl, variant, near, { jitter });
+      expectAgreement(comparison, `${variant} around ${centre}, jitter ${jitter}`, TOLERANCE);
+
+      const { gpu, floats, count } = comparison;
       const plainGpu = sampler(gl, plain).sample(near, { jitter });
       let differing = 0;
-      for (let n = 0; n < near.length / components; n++) {
+      for (let n = 0; n < count; n++) {
         if (gpu[n * floats.length] !== plainGpu[2 * n] || gpu[n * floats.length + 1] !== plainGpu[2 * n + 1]) differing++;
       }
-      expect(differing).toBe(0);
+      expect(differing, `${variant} around ${centre}, jitter ${jitter}: F differs from the GPU's ${plain} at ${differing} of ${count} points`).toBe(0);
     }
     expect(gl.getError()).toBe(gl.NO_ERROR);
   });

@@ -7,12 +7,13 @@ import * as cpu from '../src/cpu/index.js';
 import { pcg3d } from '../src/cpu/pcg.js';
 import { webgl2 } from './gl.js';
 import { random } from './random.js';
+import { cellsAround, compare, disposeSamplers, expectAgreement } from './gpu-compare.js';
 
-const SIDE = 128;
 const TOLERANCE = 1e-5;
 const CENTRES = [0, 1e6, -1e6, 1e9, -1e9, 2 ** 31 - 5];
 const HALF_WIDTH = 4; // cells on each side of the centre
 const integerVariants = Object.keys(catalogue).filter(takesCells);
+afterAll(disposeSamplers);
 
 // pcg3d spelled out in BigInt arithmetic mod 2^32: an independent reading of the uint ops.
 function pcg3dBig(x, y, z) {
@@ -89,44 +90,21 @@ test('pcg3d on the GPU equals the CPU hash in all 32 bits, at cells around 0 and
   expect(wrong, `pcg3d: ${compared} hash words compared, ${wrong} differ between the GPU and the CPU`).toBe(0);
 });
 
-/** SIDE² cells within HALF_WIDTH of `centre` on every axis, and fractions in [0, 1). */
-function cellsAndFractions(seed, components, centre) {
-  const next = random(seed);
-  const cells = new Int32Array(SIDE * SIDE * components);
-  const fractions = new Float32Array(SIDE * SIDE * components);
-  for (let n = 0; n < cells.length; n++) {
-    cells[n] = centre + Math.floor((next() * 2 - 1) * HALF_WIDTH);
-    fractions[n] = Math.min(next(), 1 - 2 ** -24);
-  }
-  return { cells, fractions };
-}
-
-const samplers = {};
-afterAll(() => Object.values(samplers).forEach((s) => s.dispose()));
+// Points: 128 × 128 = 16,384 a case, not the default 65,536. This file has 132 cases (six
+// functions, six centres, three or four jitters); at the default count they would take
+// about 50 s on llvmpipe. The same functions get the default count as float points in
+// gpu-vs-cpu.test.js; here the subject is the int cell input, which HALF_WIDTH 4 keeps to
+// 8 cells an axis, 256 points a cell in 2D.
+const COUNT = 128 * 128;
 
 describe.each(integerVariants)('%s(cell, fraction) on the GPU matches the CPU reference', (variant) => {
   const { dimension: components, defaultJitter } = catalogue[variant];
   const cases = CENTRES.flatMap((centre) => [...new Set([0, 0.5, defaultJitter, 1])].map((jitter) => [centre, jitter]));
 
   test.each(cases)('around cell %d, jitter %d', (centre, jitter) => {
-    const gl = webgl2();
-    samplers[variant] ??= createCellularSampler(gl, { variant, cells: true });
-    const { cells, fractions } = cellsAndFractions(Math.abs(centre % 9973) + jitter * 100 + components, components, centre);
-    const gpu = samplers[variant].sample(fractions, { jitter, cells });
-    expect(gl.getError()).toBe(gl.NO_ERROR);
-
-    let maxF1 = 0;
-    let maxF2 = 0;
-    for (let n = 0; n < SIDE * SIDE; n++) {
-      const at = n * components;
-      const cell = Array.from(cells.subarray(at, at + components));
-      const [f1, f2] = cpu[variant]({ cell, fraction: Array.from(fractions.subarray(at, at + components)) }, jitter);
-      maxF1 = Math.max(maxF1, Math.abs(gpu[2 * n] - f1));
-      maxF2 = Math.max(maxF2, Math.abs(gpu[2 * n + 1] - f2));
-    }
-    const summary = `${variant} around cell ${centre}, jitter ${jitter}: ${SIDE * SIDE} points, max |ΔF1| ${maxF1.toExponential(2)}, max |ΔF2| ${maxF2.toExponential(2)}`;
-    expect(maxF1, summary).toBeLessThanOrEqual(TOLERANCE);
-    expect(maxF2, summary).toBeLessThanOrEqual(TOLERANCE);
+    const input = cellsAround(Math.abs(centre % 9973) + jitter * 100 + components, components, centre, COUNT, HALF_WIDTH);
+    const comparison = compare(webgl2(), variant, input, { jitter });
+    expectAgreement(comparison, `${variant} around cell ${centre}, jitter ${jitter}`, TOLERANCE);
   });
 });
 

@@ -1,11 +1,15 @@
 // cellularPeriodic2D and cellularPeriodic3D: the GPU matches the CPU reference for every
 // metric, period and seed, and the pattern repeats exactly with the period on every border.
+// This file is where the configurable functions are compared, through the configurable
+// sampler (the natural entry point, as createCellularRenderer draws them); gpu-vs-cpu.test.js
+// leaves them out.
 import { afterAll, describe, expect, test } from 'vitest';
-import { createCellularSampler, metrics } from '../src/index.js';
+import { metrics } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
 import { wrap } from '../src/cpu/tiling.js';
 import { webgl2 } from './gl.js';
-import { random, randomPoints } from './random.js';
+import { random } from './random.js';
+import { compare, disposeSamplers, expectAgreement, pointsAround, sampler } from './gpu-compare.js';
 
 const TOLERANCE = 1e-5;
 const CENTRES = [0, 289, -289, 1e4, 1e5];
@@ -26,33 +30,39 @@ const SETTINGS = {
   ],
 };
 
-const samplers = {};
-afterAll(() => Object.values(samplers).forEach((s) => s.dispose()));
-
-function sampler(variant, metric) {
-  return (samplers[`${variant} ${metric}`] ??= createCellularSampler(webgl2(), { variant, configurable: true, metric }));
-}
+afterAll(disposeSamplers);
 
 const evaluate = (p, jitter, options) => (p.length === 3 ? cpu.cellularPeriodic3D : cpu.cellularPeriodic2D)(p, jitter, options);
 
+// The untiled default setting (period 289, seed 0, Euclidean), as gpu-vs-cpu.test.js compares
+// the noise functions: the same centres, jitters 0, 0.5 and 1, and the default point count.
 describe.each([
-  ['cellular2D', 2, 128],
-  ['cellular3D', 3, 64],
-])('configurable %s on the GPU matches the CPU reference', (variant, axes, side) => {
+  ['cellular2D', 2],
+  ['cellular3D', 3],
+])('configurable %s with the default setting on the GPU matches the CPU reference', (variant, axes) => {
+  const cases = CENTRES.flatMap((centre) => [0, 0.5, 1].map((jitter) => [centre, jitter]));
+  test.each(cases)('around %d, jitter %d', (centre, jitter) => {
+    const points = pointsAround(Math.abs(centre) * 7 + jitter * 1000 + axes, axes, centre);
+    const comparison = compare(webgl2(), variant, points, { jitter, configurable: true });
+    expectAgreement(comparison, `cellularPeriodic${axes}D around ${centre}, jitter ${jitter}, default setting`, TOLERANCE);
+  });
+});
+
+// Points: 30 cases a dimension (every metric × centre × jitter, each centre with its own
+// period and seed). At the default 65,536 points the 3D ones alone would take about 27 s on
+// llvmpipe (0.9 s a case), so these draw 128 × 128 (2D) and 64 × 64 (3D) points; the default
+// count is spent on the default setting above.
+describe.each([
+  ['cellular2D', 2, 128 * 128],
+  ['cellular3D', 3, 64 * 64],
+])('configurable %s on the GPU matches the CPU reference', (variant, axes, count) => {
   const cases = Object.keys(metrics).flatMap((metric) =>
     CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [metric, centre, jitter, SETTINGS[axes][n]])),
   );
   test.each(cases)('%s around %d, jitter %d, %o', (metric, centre, jitter, setting) => {
-    const count = side * side;
-    const points = randomPoints(Math.abs(centre) + jitter * 100 + axes, count, axes, centre, 8);
-    const gpu = sampler(variant, metric).sample(points, { jitter, ...setting });
-    expect(webgl2().getError()).toBe(0);
-    let max = 0;
-    for (let n = 0; n < count; n++) {
-      const [f1, f2] = evaluate(Array.from(points.subarray(n * axes, (n + 1) * axes)), jitter, { ...setting, metric });
-      max = Math.max(max, Math.abs(gpu[2 * n] - f1), Math.abs(gpu[2 * n + 1] - f2));
-    }
-    expect(max, `cellularPeriodic${axes}D ${metric} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}: ${count} points, max |ΔF| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
+    const points = pointsAround(Math.abs(centre) + jitter * 100 + axes, axes, centre, count);
+    const comparison = compare(webgl2(), variant, points, { jitter, configurable: true, metric, ...setting });
+    expectAgreement(comparison, `cellularPeriodic${axes}D ${metric} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}`, TOLERANCE);
   });
 });
 
@@ -113,7 +123,7 @@ describe.each([2, 3])('%dD tiles seamlessly', (axes) => {
       const pairs = borderPairs(period, random(period.reduce((a, b) => a * 31 + b, axes)));
       const points = new Float32Array(pairs.flat(2));
       const setting = { period, seed: 5 };
-      const gpu = sampler(variant, metric).sample(points, { jitter: 1, ...setting });
+      const gpu = sampler(webgl2(), variant, { configurable: true, metric }).sample(points, { jitter: 1, ...setting });
       for (let n = 0; n < pairs.length; n++) {
         const [a, b] = [2 * n, 2 * n + 1];
         const here = evaluate(pairs[n][0], 1, { ...setting, metric });
