@@ -5,7 +5,7 @@ import { expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 
 test('cellular3D at jitter 1: a point two cubes away is nearer than the 3x3x3 block finds', () => {
-  const P = [56.01984405517578, 66.11856079101562, 99.85386657714844];
+  const P = [56.01984405517578, 66.118560791015625, 99.85386657714844];
   const [F1] = cpu.cellular3D(P, 1);
   const [trueF1] = cpu.bruteForce('cellular3D', P, 1);
   // The independent check found F1 1.10190749 against a true 1.1003761 (float64).
