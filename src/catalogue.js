@@ -30,6 +30,8 @@
  * @property {'vec2' | 'float' | 'cellular2DCellResult' | 'cellular3DCellResult' | 'cellular2DGradResult' | 'cellular3DGradResult'} returns
  *   the GLSL type of the result, a key of `results`
  * @property {string | null} configurable the catalogue name of the configurable counterpart
+ * @property {string | null} bruteForce the catalogue name of the GLSL brute force over the same
+ *   feature points, where there is one (on the CPU, `bruteForce(name, …)` serves every function)
  */
 
 const BLOCK_3 = Object.freeze({ from: -1, to: 1, quadrant: false });
@@ -46,7 +48,7 @@ const EXACT_2X2X2 = 42 / 107;
  * @param {Partial<CellularFunctionInfo> & Pick<CellularFunctionInfo, 'dimension' | 'points' | 'block' | 'defaultJitter'>} facts
  * @returns {Readonly<CellularFunctionInfo>}
  */
-const entry = (facts) => Object.freeze({ role: 'noise', hash: 'mod289', returns: 'vec2', configurable: null, ...facts });
+const entry = (facts) => Object.freeze({ role: 'noise', hash: 'mod289', returns: 'vec2', configurable: null, bruteForce: null, ...facts });
 
 /**
  * Every GLSL function of the library (the fractal sums, which take any function, are in
@@ -54,9 +56,9 @@ const entry = (facts) => Object.freeze({ role: 'noise', hash: 'mod289', returns:
  */
 export const catalogue = /* @__PURE__ */ Object.freeze({
   // The source document's four.
-  cellular2D: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic2D' }),
+  cellular2D: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic2D', bruteForce: 'cellular2DBruteForce' }),
   cellular2x2: entry({ dimension: 2, points: 'shifted', block: BLOCK_2, defaultJitter: 0.8 }),
-  cellular3D: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic3D' }),
+  cellular3D: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic3D', bruteForce: 'cellular3DBruteForce' }),
   cellular2x2x2: entry({ dimension: 3, points: 'corner', block: BLOCK_2, defaultJitter: 0.8 }),
   // Cell identity, edge distance and gradients over cellular2D's and cellular3D's points.
   cellular2DCell: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular2DCellResult' }),
@@ -109,6 +111,14 @@ export const metrics = Object.freeze({
  * @type {readonly string[]}
  */
 export const snippetNames = /* @__PURE__ */ Object.freeze([...Object.keys(catalogue), ...Object.values(fractals).map((f) => f.name)]);
+
+/**
+ * The catalogue function a program calls: the variant, or with `configurable` its counterpart.
+ * @param {CellularFunction} variant
+ * @param {boolean} configurable
+ * @returns {CellularFunction}
+ */
+export const drawnFunction = (variant, configurable) => (configurable ? catalogue[variant].configurable : variant);
 
 /** Whether a function hashes integer cells, so also takes P as an int cell and a fraction (WebGL2 only). */
 export const takesCells = (/** @type {CellularFunction} */ name) => catalogue[name].hash === 'pcg3d';

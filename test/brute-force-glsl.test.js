@@ -4,7 +4,7 @@
 // through the sampler at random points, and drawn as the bench draws them.
 import { afterAll, describe, expect, test } from 'vitest';
 import { catalogue, createFloatTarget, createProgramFromSources } from '../src/index.js';
-import { cellular2DBruteForce, cellular3DBruteForce, cellular2D, cellular3D } from '../src/generated/glsl.js';
+import * as snippets from '../src/generated/glsl.js';
 import { vertexSource } from '../src/webgl/sources.js';
 import * as cpu from '../src/cpu/index.js';
 import { benchFragment } from '../bench/gpu-programs.js';
@@ -59,10 +59,12 @@ function render(source, call, is3D, offset, jitter) {
   return pixels;
 }
 
-describe.each([
-  ['cellular2DBruteForce', cellular2DBruteForce, cellular2D, false],
-  ['cellular3DBruteForce', cellular3DBruteForce, cellular3D, true],
-])('%s on the GPU', (name, source, fastSource, is3D) => {
+// Each function with a GLSL brute force over its points, and that brute force.
+const pairs = Object.keys(catalogue)
+  .filter((fast) => catalogue[fast].bruteForce !== null)
+  .map((fast) => [catalogue[fast].bruteForce, snippets[catalogue[fast].bruteForce], fast, snippets[fast], catalogue[fast].dimension === 3]);
+
+describe.each(pairs)('%s on the GPU', (name, source, fast, fastSource, is3D) => {
   const exact = (p, jitter) => cpu.bruteForce(name, p, jitter);
   const cases = [0, 289, -289, 1e4].flatMap((offset) => [0.5, 1].map((jitter) => [offset, jitter]));
 
@@ -79,7 +81,6 @@ describe.each([
   });
 
   test('gives the 3x3 function\'s F1 exactly, and an F2 never larger', () => {
-    const fast = name.replace('BruteForce', '');
     const both = `${fastSource}\n${source}`;
     const a = render(both, `${name}(P, jitter)`, is3D, 3.25, 1);
     const b = render(both, `${fast}(P, jitter)`, is3D, 3.25, 1);

@@ -99,3 +99,8 @@ test('the fast functions, fractal sums and outputValue check their arguments', (
   expect(messageOf(() => cpu.cellularRidged(([x]) => x, [1]))).toMatch(/cellularRidged: point must have 2 coordinates/);
   expect(messageOf(() => cpu.outputValue('F3', [1, 2]))).toMatch(/unknown output "F3"; use one of F1, F2, F2-F1/);
 });
+
+test('a function without options refuses them rather than ignoring them', () => {
+  expect(messageOf(() => cpu.cellular2D([1, 1], 1, { period: [3, 3] }))).toMatch(/cellular2D takes no options \(period, seed and metric are cellularPeriodic2D's\)/);
+  expect(messageOf(() => cpu.cellular2x2([1, 1], 0.8, {}))).toMatch(/cellular2x2 takes no options/);
+});

@@ -50,10 +50,13 @@ describe.each(distanceVariants)('%s', (variant) => {
   });
 });
 
+// A rate, not a proof: random points rarely land where a point outside the block is nearer
+// (cellular3D misses in spots of about 1 in 10^6 of space, see known-misses.test.js), so 0
+// misses here says the search finds what the brute force finds, not that F1 is exact.
 test.each([
   ['cellular2D', 2],
   ['cellular3D', 3],
-])('%s F1 equals the brute-force F1 on 10^5 random points', { timeout: 60000 }, (variant, components) => {
+])('%s F1 agrees with the brute force at 10^5 random points', { timeout: 60000 }, (variant, components) => {
   const points = randomPoints(23, 100000, components, 0, 400);
   let wrong = 0;
   for (let n = 0; n < 100000; n++) {

@@ -80,8 +80,9 @@ export function distanceFunction(name) {
       return searchSplit(dimension, tiled.family, tiled.metric, jitter, block);
     };
   }
-  return (point, jitter = defaultJitter) => {
+  return (point, jitter = defaultJitter, options = undefined) => {
     readArguments(facts, point, jitter);
+    if (options !== undefined) throw new CellularError(`${name} takes no options (period, seed and metric are ${catalogue[name].configurable ?? 'the configurable functions'}'s), got ${JSON.stringify(options)}`);
     return searchSplit(dimension, family, EUCLIDEAN, jitter, block);
   };
 }
@@ -102,6 +103,10 @@ const RICH = {
  */
 export function richFunction(name) {
   const facts = FACTS.get(name);
+  // cell.js, edge.js and gradient.js search cellular2D's and cellular3D's points only.
+  if (facts.family !== familyOf('cellular2D') || facts.block !== catalogue.cellular2D.block) {
+    throw new Error(`src/cpu: ${name}'s points or block have no CPU ${facts.returns} function yet (nearest-cells.js searches the centred mod-289 3x3 block)`);
+  }
   const compute = RICH[facts.returns];
   return (point, jitter = facts.defaultJitter) => {
     readArguments(facts, point, jitter);

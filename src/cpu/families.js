@@ -85,7 +85,9 @@ const FAMILIES = Object.freeze({
  */
 export function familyOf(name) {
   const { hash, points } = catalogue[name];
-  return FAMILIES[hash][points];
+  const family = FAMILIES[hash][points];
+  if (family === undefined) throw new Error(`src/cpu/families.js has no family for ${name}'s ${hash} ${points} points: add it there`);
+  return family;
 }
 
 /**

@@ -2,9 +2,8 @@
 // per-draw parameters they bring (period, seed, octaves, lacunarity, gain): checked before
 // any GL call, each refused where the program has no use for it.
 import { CellularError, checkChoice, checkInteger, checkPeriod, checkPositive } from '../checks.js';
-import { catalogue, metrics, fractals } from '../catalogue.js';
+import { catalogue, metrics, fractals, drawnFunction } from '../catalogue.js';
 import { defaults, limits } from '../limits.js';
-import { drawnFunction } from './sources.js';
 
 /**
  * Checks the features of a program for `variant`; returns them with defaults filled in.

@@ -2,9 +2,10 @@
 // snippet, the output mapping and result packing written from src/results.js, and the
 // program templates of glsl/program/. The snippets come from the caller (`snippets`, by
 // name), so that a bundle holds only those it passes; the root module passes them all.
-import { CellularError } from '../checks.js';
+import { CellularError, checkChoice, checkNumber, checkPositive } from '../checks.js';
 import { programTemplates } from '../generated/program.js';
-import { catalogue, metrics, fractals } from '../catalogue.js';
+import { catalogue, metrics, fractals, drawnFunction } from '../catalogue.js';
+import { checkFeatures, checkParameters } from './parameters.js';
 import { results, outputs, glslFloat } from '../results.js';
 import { defaults, limits } from '../limits.js';
 import { ramps } from '../ramps.js';
@@ -28,13 +29,6 @@ export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
 /** Where a program finds the per-draw parameters: the uniforms of glsl/program/parameters.glsl. */
 const UNIFORMS = { period: 'u_period', seed: 'u_seed', octaves: 'u_octaves', lacunarity: 'u_lacunarity', gain: 'u_gain' };
 
-/**
- * The catalogue function a program calls: the variant, or with `configurable` its counterpart.
- * @param {import('../catalogue.js').CellularFunction} variant
- * @param {boolean} configurable
- * @returns {import('../catalogue.js').CellularFunction}
- */
-export const drawnFunction = (variant, configurable) => (configurable ? catalogue[variant].configurable : variant);
 
 /**
  * The names of the snippets a program calls: the function (or its configurable counterpart)
@@ -53,6 +47,8 @@ export function snippetsNeeded(variant, { configurable = false, fractal = null }
  * @param {ProgramFeatures} features
  */
 export function checkSnippets(variant, features) {
+  checkChoice(variant, catalogue, 'variant');
+  checkFeatures(variant, features);
   const { snippets } = features;
   if (snippets === null || typeof snippets !== 'object') {
     throw new CellularError(
@@ -145,6 +141,8 @@ function programName(variant, { configurable = false, metric = defaults.metric, 
  */
 export function renderProgramSources(variant, output, ramp = null, features = {}) {
   checkSnippets(variant, features);
+  checkOutput(variant, output);
+  if (ramp !== null) checkChoice(ramp, ramps, 'ramp');
   const fragment = [
     ...functionLines(variant, features, UNIFORMS),
     programTemplates['parameters.glsl'],
@@ -155,9 +153,19 @@ export function renderProgramSources(variant, output, ramp = null, features = {}
   return { name: programName(variant, features, output, ramp), vertex: vertexSource, fragment };
 }
 
+/** Throws unless `output` is a mapping that can read `variant`'s result. */
+function checkOutput(variant, output) {
+  checkChoice(output, outputs, 'output');
+  const { returns } = catalogue[variant];
+  if (!results[returns].outputs.includes(output)) {
+    throw new CellularError(`output "${output}" cannot show ${variant} (it returns ${returns}); use one of ${results[returns].outputs.join(', ')}`);
+  }
+}
+
 /** The shortest GLSL float literal that reads back as the float32 `Math.fround(x)`. */
 function floatLiteral(x) {
   const target = Math.fround(x);
+  if (!Number.isFinite(target)) throw new CellularError(`a GLSL literal must be a finite float32, got ${x}`);
   let digits = 1;
   while (Math.fround(Number(target.toPrecision(digits))) !== target) digits++;
   const text = String(Number(target.toPrecision(digits)));
@@ -177,14 +185,25 @@ function floatLiteral(x) {
 export function viewSnippetSource(view) {
   const { variant, output, ramp, scale, offset, jitter, z, contrast, invert } = view;
   checkSnippets(variant, view);
-  const untiled = limits.period.max;
-  const { period = [untiled, untiled, untiled], seed = defaults.seed, octaves = defaults.octaves, lacunarity = defaults.lacunarity, gain = defaults.gain } = view;
+  checkOutput(variant, output);
+  checkChoice(ramp, ramps, 'ramp');
+  checkPositive(scale, 'scale');
+  if (!Array.isArray(offset) || offset.length !== 2) throw new CellularError(`offset must be [x, y], got ${JSON.stringify(offset)}`);
+  offset.forEach((o, axis) => checkNumber(o, `offset[${axis}]`));
+  checkNumber(jitter, 'jitter', limits.jitter.min, limits.jitter.max);
+  checkNumber(z, 'z');
+  checkNumber(contrast, 'contrast', 0);
+  if (typeof invert !== 'boolean') throw new CellularError(`invert must be true or false, got ${JSON.stringify(invert)}`);
+  // The per-draw parameters, checked and defaulted as the renderer does (a 2D view may pass a z period).
+  const { dimension } = catalogue[drawnFunction(variant, view.configurable ?? false)];
+  const given = ['period', 'seed', 'octaves', 'lacunarity', 'gain'].filter((key) => view[key] !== undefined);
+  const values = checkParameters(Object.fromEntries(given.map((key) => [key, key === 'period' && Array.isArray(view.period) ? view.period.slice(0, dimension) : view[key]])), dimension);
   const constants = {
-    period: `vec3(${[...period, untiled, untiled].slice(0, 3).map(floatLiteral).join(', ')})`,
-    seed: floatLiteral(seed),
-    octaves: String(octaves),
-    lacunarity: floatLiteral(lacunarity),
-    gain: floatLiteral(gain),
+    period: `vec3(${values.period.map(floatLiteral).join(', ')})`,
+    seed: floatLiteral(values.seed),
+    octaves: String(values.octaves),
+    lacunarity: floatLiteral(values.lacunarity),
+    gain: floatLiteral(values.gain),
   };
   return [
     ...functionLines(variant, view, constants),
