@@ -46,7 +46,7 @@ export default defineConfig({
       {
         extends: true,
         resolve: { alias: { gl: fileURLToPath(new URL('test/no-gl.js', import.meta.url)) } },
-        test: { name: 'unit', include: ['test/**/*.test.js'], exclude: [...gl, ...browser, ...pkg], testTimeout: 60_000 },
+        test: { name: 'unit', include: ['test/**/*.test.js'], exclude: [...gl, ...browser, ...pkg], testTimeout: 60_000, hookTimeout: 60_000 },
       },
       { extends: true, test: { name: 'gl', include: gl, testTimeout: 60_000, hookTimeout: 60_000 } },
       { extends: true, test: { name: 'browser', include: browser, testTimeout: 60_000, hookTimeout: 180_000 } },

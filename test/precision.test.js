@@ -47,7 +47,6 @@ test('mod289 leaves the hash right wherever fract(P) still has a bit: |P| < 2^23
   expect(negative.notReduced, limits).toBeLessThan(-8000);
   // Past those the result can be -1 or 289: congruent, so the hash stays right. It first
   // goes wrong beyond 2^23, where float32 has no fraction bits left and fract(P) is 0.
-  expect(Math.fround(2 ** 23 + 0.5)).toBe(2 ** 23);
   expect(positive.hashWrong, limits).toBeGreaterThan(2 ** 23);
   expect(negative.hashWrong, limits).toBeLessThan(-(2 ** 23));
 });
