@@ -8,7 +8,8 @@
 // point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
 // farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
-// Accuracy: F1 is exact (no feature point outside the 3x3 block can be nearer).
+// Accuracy: F1 was right at every one of 10^6 random points per jitter (npm run accuracy),
+// but that is a rate, not a proof: no proof or exhaustive check of it is written yet.
 // F2 can, rarely, miss a point two cells away at jitter near 1.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"

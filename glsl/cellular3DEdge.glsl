@@ -1,4 +1,4 @@
-// webgl-cellular: cellular3DEdge, the exact distance from P to the face of its Voronoi cell.
+// webgl-cellular: cellular3DEdge, the distance from P to the face of its Voronoi cell.
 // Feature points: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Two-pass edge
 // distance: Inigo Quilez, "Voronoi edges" (2012). Written anew here.
 //
