@@ -5,24 +5,9 @@
 // The squared distances come from cellular2D's own column helper, so the F1 and F2 found
 // here are cellular2D's, bit for bit. Cells are offsets from P's cell, in [-1, 1]^2 here.
 #include "cellular2D.glsl"
+#include "cellular-point2D.glsl"
 #ifndef CELLULAR_NEAREST_2D_GLSL
 #define CELLULAR_NEAREST_2D_GLSL
-
-// The hash cellular2D gives the cell at offset c from the cell Pi = mod289(floor(P)).
-float cellular2DHash(vec2 Pi, vec2 c) {
-  return cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y);
-}
-
-// The feature point's offset from its cell centre, before jitter, for the hash h.
-vec2 cellular2DOffset(float h) {
-  return vec2(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
-              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
-}
-
-// P minus the feature point of the cell at offset c, with the operations of cellular2D.
-vec2 cellular2DDelta(vec2 Pi, vec2 Pf, vec2 c, float jitter) {
-  return Pf - (c + 0.5) + jitter * cellular2DOffset(cellular2DHash(Pi, c));
-}
 
 // Folds the squared distance d of cell c's point into the nearest two: dist holds their
 // squared distances, cells.xy the nearest cell and cells.zw the second.

@@ -5,25 +5,10 @@
 // The squared distances come from cellular3D's own row helper, so the F1 and F2 found
 // here are cellular3D's, bit for bit. Cells are offsets from P's cube, in [-1, 1]^3 here.
 #include "cellular3D.glsl"
+#include "cellular-point3D.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_NEAREST_3D_GLSL
 #define CELLULAR_NEAREST_3D_GLSL
-
-// The hash cellular3D gives the cube at offset c from the cube Pi = mod289(floor(P)).
-float cellular3DHash(vec3 Pi, vec3 c) {
-  return cellularPermute(cellularPermute(cellularPermute(Pi.x + c.x) + Pi.y + c.y) + Pi.z + c.z);
-}
-
-// The feature point's offset from its cube centre, before jitter, for the hash h.
-vec3 cellular3DOffset(float h) {
-  return vec3(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
-              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0),
-              floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
-}
-
-// P minus the feature point of the cube at offset c, with the operations of cellular3D.
-vec3 cellular3DDelta(vec3 Pi, vec3 Pc, vec3 c, float jitter) {
-  return Pc - c + jitter * cellular3DOffset(cellular3DHash(Pi, c));
-}
 
 // Folds the squared distance d of cube c's point into the nearest two: dist holds their
 // squared distances, c1 the nearest cube and c2 the second.
@@ -65,6 +50,21 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter), -1.0, 1.0);
   cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter), 0.0, 1.0);
   cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter), 1.0, 1.0);
+  // Where a point of the shell two cubes away could be nearer than F1 (cellular3D misses it,
+  // rarely, at jitter near 1), search that shell too, in the same z, y, x order.
+  if (sqrt(dist.x) > cellularOutsideBlock(Pc, 0.0, jitter)) {
+    for (int k = -2; k <= 2; k++) {
+      for (int j = -2; j <= 2; j++) {
+        for (int i = -2; i <= 2; i++) {
+          vec3 c = vec3(float(i), float(j), float(k));
+          if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2.0) {
+            vec3 d = cellular3DDelta(Pi, Pc, c, jitter);
+            cellularKeepNearest(dist, c1, c2, d.x * d.x + d.y * d.y + d.z * d.z, c);
+          }
+        }
+      }
+    }
+  }
   return dist;
 }
 

@@ -36,4 +36,10 @@ vec2 cellularLowestTwo(vec4 lo, vec4 hi) {
   return vec2(f.x, min(f.y, min(h.x, h.y)));
 }
 
+// Folds one value d into the smallest pair F = (smallest, second-smallest).
+void cellularKeepLowest(inout vec2 F, float d) {
+  F.y = min(F.y, max(F.x, d));
+  F.x = min(F.x, d);
+}
+
 #endif

@@ -51,7 +51,8 @@ float cellular2DEdge(vec2 P, float jitter) {
       }
     }
   }
-  return edge;
+  // Each bisector distance is >= 0 for the true nearest point; this takes off rounding's -1e-8 on a border.
+  return max(edge, 0.0);
 }
 
 float cellular2DEdge(vec2 P) { return cellular2DEdge(P, 1.0); }

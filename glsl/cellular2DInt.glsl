@@ -13,6 +13,8 @@
 // point has fract(P)'s precision, and needs |P| < 2^31.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-outside.glsl"
+#include "cellular-pcg-point.glsl"
 #ifndef CELLULAR_2D_INT_GLSL
 #define CELLULAR_2D_INT_GLSL
 
@@ -37,7 +39,16 @@ vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter) {
   vec3 lo = min(left, middle);
   vec3 hi = max(left, middle);
   cellularKeepTwo(lo, hi, right);
-  return sqrt(cellularLowestTwo(lo, hi));
+  vec2 F = cellularLowestTwo(lo, hi);
+  // Rare: a point of the ring two cells away could be nearer than F1.
+  if (sqrt(F.x) > cellularOutsideBlock(f - 0.5, 0.0, jitter)) {
+    for (int i = -2; i <= 2; i++) {
+      for (int j = -2; j <= 2; j++) {
+        if (max(abs(i), abs(j)) == 2) cellularKeepLowest(F, cellular2DIntPoint(cell, f, ivec2(i, j), jitter));
+      }
+    }
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2DInt(ivec2 cell, vec2 f) { return cellular2DInt(cell, f, 1.0); }

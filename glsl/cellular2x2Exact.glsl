@@ -20,6 +20,8 @@
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-point2D.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2X2_EXACT_GLSL
 #define CELLULAR_2X2_EXACT_GLSL
 
@@ -36,7 +38,20 @@ vec2 cellular2x2Exact(vec2 P, float jitter) {
   vec4 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   vec4 dx = Pf.x - (i + 0.5) + jitter * ox;
   vec4 dy = Pf.y - (j + 0.5) + jitter * oy;
-  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+  vec2 F = cellularLowestTwo(dx * dx + dy * dy);
+  // Above 7/12, where a point of the ring around the block could be nearer than F1, search it.
+  if (jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(Pf - 0.5, 0.0, jitter)) {
+    for (int x = -1; x <= 2; x++) {
+      for (int y = -1; y <= 2; y++) {
+        vec2 c = first + vec2(float(x), float(y));
+        if (x < 0 || x > 1 || y < 0 || y > 1) {
+          vec2 d = cellular2DDelta(Pi, Pf, c, jitter);
+          cellularKeepLowest(F, d.x * d.x + d.y * d.y);
+        }
+      }
+    }
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2x2Exact(vec2 P) { return cellular2x2Exact(P, 7.0 / 12.0); }

@@ -12,6 +12,8 @@
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-pcg-point.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2X2_EXACT_INT_GLSL
 #define CELLULAR_2X2_EXACT_INT_GLSL
 
@@ -28,7 +30,16 @@ vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter) {
   vec4 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
   vec4 dx = f.x - (vec4(i) + 0.5) + jitter * ox;
   vec4 dy = f.y - (vec4(j) + 0.5) + jitter * oy;
-  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+  vec2 F = cellularLowestTwo(dx * dx + dy * dy);
+  // Above 7/12, where a point of the ring around the block could be nearer than F1, search it.
+  if (jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(f - 0.5, 0.0, jitter)) {
+    for (int x = -1; x <= 2; x++) {
+      for (int y = -1; y <= 2; y++) {
+        if (x < 0 || x > 1 || y < 0 || y > 1) cellularKeepLowest(F, cellular2DIntPoint(cell, f, first + ivec2(x, y), jitter));
+      }
+    }
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2x2ExactInt(ivec2 cell, vec2 f) { return cellular2x2ExactInt(cell, f, 7.0 / 12.0); }

@@ -19,6 +19,8 @@
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-point3D.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2X2X2_EXACT_GLSL
 #define CELLULAR_2X2X2_EXACT_GLSL
 
@@ -45,7 +47,22 @@ vec2 cellular2x2x2Exact(vec3 P, float jitter) {
   vec4 hxy = cellularPermute(cellularPermute(Pi.x + i) + Pi.y + j);
   vec4 near = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z, jitter);
   vec4 far = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z + 1.0, jitter);
-  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+  vec2 F = cellularLowestTwo(min(near, far), max(near, far));
+  // Above 42/107, where a point of the shell around the block could be nearer than F1, search it.
+  if (jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter)) {
+    for (int z = -1; z <= 2; z++) {
+      for (int y = -1; y <= 2; y++) {
+        for (int x = -1; x <= 2; x++) {
+          vec3 c = first + vec3(float(x), float(y), float(z));
+          if (x < 0 || x > 1 || y < 0 || y > 1 || z < 0 || z > 1) {
+            vec3 d = cellular3DDelta(Pi, Pc, c, jitter);
+            cellularKeepLowest(F, d.x * d.x + d.y * d.y + d.z * d.z);
+          }
+        }
+      }
+    }
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2x2x2Exact(vec3 P) { return cellular2x2x2Exact(P, 42.0 / 107.0); }

@@ -12,6 +12,8 @@
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-pcg-point.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2X2X2_EXACT_INT_GLSL
 #define CELLULAR_2X2X2_EXACT_INT_GLSL
 
@@ -39,7 +41,18 @@ vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter) {
   ivec4 j = first.y + ivec4(0, 0, 1, 1);
   vec4 near = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z, jitter);
   vec4 far = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z + 1, jitter);
-  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+  vec2 F = cellularLowestTwo(min(near, far), max(near, far));
+  // Above 42/107, where a point of the shell around the block could be nearer than F1, search it.
+  if (jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter)) {
+    for (int z = -1; z <= 2; z++) {
+      for (int y = -1; y <= 2; y++) {
+        for (int x = -1; x <= 2; x++) {
+          if (x < 0 || x > 1 || y < 0 || y > 1 || z < 0 || z > 1) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, first + ivec3(x, y, z), jitter));
+        }
+      }
+    }
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f) { return cellular2x2x2ExactInt(cell, f, 42.0 / 107.0); }

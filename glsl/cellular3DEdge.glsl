@@ -57,7 +57,8 @@ float cellular3DEdge(vec3 P, float jitter) {
       }
     }
   }
-  return edge;
+  // Each bisector distance is >= 0 for the true nearest point; this takes off rounding's -1e-8 on a border.
+  return max(edge, 0.0);
 }
 
 float cellular3DEdge(vec3 P) { return cellular3DEdge(P, 1.0); }

@@ -11,6 +11,8 @@
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-outside.glsl"
+#include "cellular-pcg-point.glsl"
 #ifndef CELLULAR_3D_INT_GLSL
 #define CELLULAR_3D_INT_GLSL
 
@@ -43,7 +45,18 @@ vec2 cellular3DInt(ivec3 cell, vec3 f, float jitter) {
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, -1, 1, jitter));
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 0, 1, jitter));
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 1, 1, jitter));
-  return sqrt(cellularLowestTwo(lo, hi));
+  vec2 F = cellularLowestTwo(lo, hi);
+  // Rare: a point of the shell two cubes away could be nearer than F1.
+  if (sqrt(F.x) > cellularOutsideBlock(Pc, 0.0, jitter)) {
+    for (int k = -2; k <= 2; k++) {
+      for (int j = -2; j <= 2; j++) {
+        for (int i = -2; i <= 2; i++) {
+          if (max(max(abs(i), abs(j)), abs(k)) == 2) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, ivec3(i, j, k), jitter));
+        }
+      }
+    }
+  }
+  return sqrt(F);
 }
 
 vec2 cellular3DInt(ivec3 cell, vec3 f) { return cellular3DInt(cell, f, 1.0); }

@@ -29,6 +29,7 @@
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"
 #include "cellular-wrap.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_PERIODIC_2D_GLSL
 #define CELLULAR_PERIODIC_2D_GLSL
 
@@ -43,6 +44,16 @@ vec3 cellularPeriodic2DColumn(vec2 Pf, vec3 iy, float hx, float i, float jitter)
   return cellularMetric(dx, dy);
 }
 
+// The compared distance from Pf to the feature point of the cell at offset c: for the rare
+// ring beyond the block, with the operations of the columns above.
+float cellularPeriodic2DPoint(vec2 Pi, vec2 Pf, vec2 c, vec2 period, float seed, float jitter) {
+  float hx = cellularPermute(cellularPermute(cellularWrap(Pi.x + c.x, period.x)) + cellularWrap(seed, 17.0));
+  float h = cellularPermute(hx + cellularWrap(Pi.y + c.y, period.y));
+  float dx = Pf.x - (c.x + 0.5) + jitter * (fract(h * (1.0 / 7.0)) - (3.0 / 7.0));
+  float dy = Pf.y - (c.y + 0.5) + jitter * (cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
+  return cellularMetric(vec3(dx), vec3(dy)).x;
+}
+
 vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
   vec2 Pi = floor(P);
   vec2 Pf = fract(P);
@@ -55,7 +66,17 @@ vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
   vec3 lo = min(left, middle);
   vec3 hi = max(left, middle);
   cellularKeepTwo(lo, hi, right);
-  return cellularMetricDistance(cellularLowestTwo(lo, hi));
+  vec2 compared = cellularLowestTwo(lo, hi);
+  // Rare: a point of the ring two cells away could be nearer than F1 (cellular-outside.glsl).
+  if (cellularMetricDistance(compared).x > cellularOutsideBlock(Pf - 0.5, 0.0, jitter)) {
+    for (int i = -2; i <= 2; i++) {
+      for (int j = -2; j <= 2; j++) {
+        vec2 c = vec2(float(i), float(j));
+        if (max(abs(c.x), abs(c.y)) == 2.0) cellularKeepLowest(compared, cellularPeriodic2DPoint(Pi, Pf, c, period, seed, jitter));
+      }
+    }
+  }
+  return cellularMetricDistance(compared);
 }
 
 vec2 cellularPeriodic2D(vec2 P, vec2 period) { return cellularPeriodic2D(P, period, 0.0, 1.0); }

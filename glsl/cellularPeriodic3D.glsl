@@ -24,6 +24,7 @@
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"
 #include "cellular-wrap.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_PERIODIC_3D_GLSL
 #define CELLULAR_PERIODIC_3D_GLSL
 
@@ -39,6 +40,18 @@ vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float j, float k, float 
   vec3 dy = Pc.y - j + jitter * oy;
   vec3 dz = Pc.z - k + jitter * oz;
   return cellularMetric(dx, dy, dz);
+}
+
+// The compared distance from Pc to the feature point of the cube at offset c: for the rare
+// shells beyond the block, with the operations of the rows above.
+float cellularPeriodic3DPoint(vec3 Pi, vec3 Pc, vec3 c, vec3 period, float seed, float jitter) {
+  float hx = cellularPermute(cellularPermute(cellularWrap(Pi.x + c.x, period.x)) + cellularWrap(seed, 17.0));
+  float hxy = cellularPermute(hx + cellularWrap(Pi.y + c.y, period.y));
+  float h = cellularPermute(hxy + cellularWrap(Pi.z + c.z, period.z));
+  float dx = Pc.x - c.x + jitter * (fract(h * (1.0 / 7.0)) - (3.0 / 7.0));
+  float dy = Pc.y - c.y + jitter * (cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
+  float dz = Pc.z - c.z + jitter * (floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+  return cellularMetric(vec3(dx), vec3(dy), vec3(dz)).x;
 }
 
 vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
@@ -62,7 +75,32 @@ vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
   cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.z, -1.0, 1.0, jitter));
   cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.z, 0.0, 1.0, jitter));
   cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, 1.0, 1.0, jitter));
-  return cellularMetricDistance(cellularLowestTwo(lo, hi));
+  vec2 compared = cellularLowestTwo(lo, hi);
+  // Rare: a point of the shell two cubes away could be nearer than F1 (cellular-outside.glsl).
+  if (cellularMetricDistance(compared).x > cellularOutsideBlock(Pc, 0.0, jitter)) {
+    for (int k = -2; k <= 2; k++) {
+      for (int j = -2; j <= 2; j++) {
+        for (int i = -2; i <= 2; i++) {
+          vec3 c = vec3(float(i), float(j), float(k));
+          if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
+        }
+      }
+    }
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN
+    // Manhattan F1 can reach 3 * 13/14 = 2.79, past the shell three cubes away (2.07).
+    if (compared.x > cellularOutsideBlock(Pc, 1.0, jitter)) {
+      for (int k = -3; k <= 3; k++) {
+        for (int j = -3; j <= 3; j++) {
+          for (int i = -3; i <= 3; i++) {
+            vec3 c = vec3(float(i), float(j), float(k));
+            if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 3.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
+          }
+        }
+      }
+    }
+#endif
+  }
+  return cellularMetricDistance(compared);
 }
 
 vec2 cellularPeriodic3D(vec3 P, vec3 period) { return cellularPeriodic3D(P, period, 0.0, 1.0); }

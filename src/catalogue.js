@@ -6,10 +6,16 @@
 /**
  * The cells a search visits around P's cell, per axis: offsets `from`..`to`; with
  * `quadrant`, the block moves down by one on each axis where P lies below its cell's anchor.
+ * With `rings` > 0, the search is exact in F1: where F1 exceeds a bound on how near a point
+ * outside the block can be, it adds the ring of cells around the block, and again, up to
+ * `rings` rings (the proof is in the README's Accuracy section). At jitters up to `provenFrom`
+ * no ring is ever needed, so the bound is not checked there.
  * @typedef {object} CellularBlock
  * @property {number} from
  * @property {number} to
  * @property {boolean} quadrant
+ * @property {number} rings
+ * @property {number} provenFrom
  */
 
 /**
@@ -34,15 +40,20 @@
  *   feature points, where there is one (on the CPU, `bruteForce(name, …)` serves every function)
  */
 
-const BLOCK_3 = Object.freeze({ from: -1, to: 1, quadrant: false });
-const BLOCK_2 = Object.freeze({ from: 0, to: 1, quadrant: false });
-const QUADRANT_2 = Object.freeze({ from: 0, to: 1, quadrant: true });
-/** The brute force's block: enough for F1 and F2 of every layout at every jitter (see glsl/cellular2DBruteForce.glsl). */
-export const BRUTE_FORCE_BLOCK = Object.freeze({ from: -2, to: 2, quadrant: false });
-
-// The largest jitters at which the quadrant-picked 2×2 (2×2×2) searches still find the true F1.
+// The largest jitters at which the quadrant-picked 2×2 (2×2×2) searches find the true F1 without a wider search.
 const EXACT_2X2 = 7 / 12;
 const EXACT_2X2X2 = 42 / 107;
+
+const block = (from, to, quadrant = false, rings = 0, provenFrom = 0) => Object.freeze({ from, to, quadrant, rings, provenFrom });
+const BLOCK_3 = block(-1, 1);
+const BLOCK_2 = block(0, 1);
+// Exact: one ring more where needed (two for Manhattan 3D, whose F1 reaches farther).
+const EXACT_3 = block(-1, 1, false, 1);
+const EXACT_3_MANHATTAN = block(-1, 1, false, 2);
+const QUADRANT_2 = block(0, 1, true, 1, EXACT_2X2);
+const OCTANT_2 = block(0, 1, true, 1, EXACT_2X2X2);
+/** The brute force's block: enough for F1 and F2 of every layout at every jitter (see glsl/cellular2DBruteForce.glsl). */
+export const BRUTE_FORCE_BLOCK = block(-2, 2);
 
 /**
  * @param {Partial<CellularFunctionInfo> & Pick<CellularFunctionInfo, 'dimension' | 'points' | 'block' | 'defaultJitter'>} facts
@@ -62,26 +73,27 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   cellular2x2x2: entry({ dimension: 3, points: 'corner', block: BLOCK_2, defaultJitter: 0.8 }),
   // Cell identity, edge distance and gradients over cellular2D's and cellular3D's points.
   cellular2DCell: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular2DCellResult' }),
-  cellular3DCell: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular3DCellResult' }),
+  cellular3DCell: entry({ dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'cellular3DCellResult' }),
   cellular2DEdge: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'float' }),
-  cellular3DEdge: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'float' }),
+  cellular3DEdge: entry({ dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float' }),
   cellular2DGrad: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular2DGradResult' }),
-  cellular3DGrad: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular3DGradResult' }),
-  // 2×2 (2×2×2) searches picked by P's quadrant (octant), exact in F1 up to their default jitter.
+  cellular3DGrad: entry({ dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'cellular3DGradResult' }),
+  // 2×2 (2×2×2) searches picked by P's quadrant (octant), exact in F1: by proof up to their
+  // default jitter, above it with one ring more where needed.
   cellular2x2Exact: entry({ dimension: 2, points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2 }),
-  cellular2x2x2Exact: entry({ dimension: 3, points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2X2 }),
+  cellular2x2x2Exact: entry({ dimension: 3, points: 'centred', block: OCTANT_2, defaultJitter: EXACT_2X2X2 }),
   // The integer-hash family (WebGL2 only): pcg3d of the int32 cell, no 289-cell repeat.
-  cellular2DInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
+  cellular2DInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: EXACT_3, defaultJitter: 1 }),
   cellular2x2Int: entry({ dimension: 2, hash: 'pcg3d', points: 'shifted', block: BLOCK_2, defaultJitter: 0.8 }),
-  cellular3DInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
+  cellular3DInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: EXACT_3, defaultJitter: 1 }),
   cellular2x2x2Int: entry({ dimension: 3, hash: 'pcg3d', points: 'corner', block: BLOCK_2, defaultJitter: 0.8 }),
   cellular2x2ExactInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2 }),
-  cellular2x2x2ExactInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2X2 }),
+  cellular2x2x2ExactInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: OCTANT_2, defaultJitter: EXACT_2X2X2 }),
   // A 2D search whose points sit off the plane, to look like a slice of 3D noise.
   cellularSlice2D: entry({ dimension: 2, points: 'slice', block: BLOCK_3, defaultJitter: 1 }),
   // Configurable counterparts: period and seed as arguments, the metric as a macro.
-  cellularPeriodic2D: entry({ role: 'configurable', dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
-  cellularPeriodic3D: entry({ role: 'configurable', dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1 }),
+  cellularPeriodic2D: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1 }),
+  cellularPeriodic3D: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3_MANHATTAN, defaultJitter: 1 }),
   // Brute force over cellular2D's and cellular3D's points, for measuring.
   cellular2DBruteForce: entry({ role: 'brute force', dimension: 2, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
   cellular3DBruteForce: entry({ role: 'brute force', dimension: 3, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),

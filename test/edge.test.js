@@ -3,6 +3,7 @@
 import { afterAll, describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { edgeSearch } from '../src/cpu/edge.js';
+import { catalogue } from '../src/catalogue.js';
 import { createFloatTarget, createProgramFromSources, renderProgramSources } from '../src/index.js';
 import { webgl2 } from './gl.js';
 import { randomPoints } from './random.js';
@@ -58,7 +59,7 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
       let rings = 0;
       for (let n = 0; n < count; n++) {
         const { edge } = exactEdge(point(n), jitter, radius);
-        const found = edgeSearch(point(n), jitter);
+        const found = edgeSearch(point(n), jitter, catalogue[variant].block);
         worst = Math.max(worst, Math.abs(found.edge - edge));
         reach = Math.max(reach, cpu[plain](point(n), jitter)[0] + 2 * found.edge);
         if (found.ring) rings++;
@@ -75,7 +76,7 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     // The second pass covers the 5x5 (5x5x5) cells around P and adds the ring 3 away only
     // where F1 + 2 edge says a point there could be nearer; forcing the ring checks that code.
     for (let n = 0; n < count; n += 4) {
-      expect(edgeSearch(point(n), 1, 'always').edge).toBe(cpu[variant](point(n), 1));
+      expect(edgeSearch(point(n), 1, catalogue[variant].block, 'always').edge).toBe(cpu[variant](point(n), 1));
     }
   });
 
@@ -158,7 +159,7 @@ test.each([
     for (let x = 0; x < SIDE; x++) {
       // A power-of-two scale keeps the pixel centres exact: the GPU sees these P.
       const P = [(x + 0.5) * view.scale + view.offset[0], (y + 0.5) * view.scale + view.offset[1], view.z].slice(0, components);
-      max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - edgeSearch(P, view.jitter, 'always').edge));
+      max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - edgeSearch(P, view.jitter, catalogue[variant].block, 'always').edge));
     }
   }
   expect(max, `${variant}, outer ring forced: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);

@@ -10,9 +10,10 @@ function featurePoint(p, pi, c, h, jitter) {
 }
 
 /** The cell function of either dimension: p is [x, y] or [x, y, z]. */
-export function cellularCell(p, jitter) {
+/** @param {Readonly<import('../catalogue.js').CellularBlock>} block the function's search block */
+export function cellularCell(p, jitter, block) {
   jitter = f32(jitter);
-  const { F, nearest, second, pi } = nearestCells(p, jitter);
+  const { F, nearest, second, pi } = nearestCells(p, jitter, block);
   const h1 = cellHash(pi, nearest);
   const h2 = cellHash(pi, second);
   return {

@@ -34,11 +34,15 @@ const RING = { 2: shell(2, 3, 3), 3: shell(3, 3, 3) };
 /**
  * The edge function of either dimension: p is [x, y] or [x, y, z]. `ring` 'always' searches
  * the cells 3 away whether or not the bound asks for them (for tests).
+ * @param {ArrayLike<number>} p
+ * @param {number} jitter
+ * @param {Readonly<import('../catalogue.js').CellularBlock>} block the function's search block for the nearest point
+ * @param {'when needed' | 'always'} [ring]
  * @returns {{ edge: number, ring: boolean }} the distance, and whether the ring was searched
  */
-export function edgeSearch(p, jitter, ring = 'when needed') {
+export function edgeSearch(p, jitter, block, ring = 'when needed') {
   jitter = f32(jitter);
-  const { F, nearest, pi, pf } = nearestCells(p, jitter);
+  const { F, nearest, pi, pf } = nearestCells(p, jitter, block);
   const F1 = F[0];
   const a = cellDelta(pi, pf, nearest, jitter);
   let edge = 100;
@@ -49,8 +53,9 @@ export function edgeSearch(p, jitter, ring = 'when needed') {
   if (needed || ring === 'always') {
     for (const c of RING[p.length]) edge = Math.min(edge, bisectorDistance(a, cellDelta(pi, pf, c, jitter)));
   }
-  return { edge, ring: needed };
+  // Each bisector distance is >= 0 for the true nearest point; the clamp takes off rounding's -1e-8 on a border.
+  return { edge: Math.max(edge, 0), ring: needed };
 }
 
 /** The edge function of either dimension: p is [x, y] or [x, y, z]. */
-export const cellularEdge = (p, jitter) => edgeSearch(p, jitter).edge;
+export const cellularEdge = (p, jitter, block) => edgeSearch(p, jitter, block).edge;

@@ -5,7 +5,7 @@ import { catalogue, metrics, takesCells, BRUTE_FORCE_BLOCK } from '../catalogue.
 import { limits, defaults } from '../limits.js';
 import { CellularError, checkChoice, checkInteger, checkKeys, checkNumber, checkPeriod } from '../checks.js';
 import { familyOf, tiledFamily } from './families.js';
-import { search2D, search3D } from './search.js';
+import { exactSearch } from './exact-search.js';
 import { EUCLIDEAN, metricCodes } from './metric.js';
 import { readPoint } from './point.js';
 import { cellularCell } from './cell.js';
@@ -43,12 +43,12 @@ function readArguments(facts, point, jitter) {
   checkJitter(jitter, facts.name);
 }
 
-/** The search of `family` in the dimension's loop, over the P last read into `split`. */
+const cells = { 2: split.subarray(0, 2), 3: split.subarray(0, 3) };
+const fractions = { 2: split.subarray(3, 5), 3: split.subarray(3, 6) };
+
+/** The search of `family` over `block`, widened where it asks, for the P last read into `split`. */
 function searchSplit(dimension, family, metric, jitter, block) {
-  const s = split;
-  return dimension === 2
-    ? search2D(family, metric, s[0], s[1], s[3], s[4], jitter, block)
-    : search3D(family, metric, s[0], s[1], s[2], s[3], s[4], s[5], jitter, block);
+  return exactSearch(family, metric, cells[dimension], fractions[dimension], jitter, block);
 }
 
 /** The names of the options the configurable functions take. */
@@ -103,14 +103,14 @@ const RICH = {
  */
 export function richFunction(name) {
   const facts = FACTS.get(name);
-  // cell.js, edge.js and gradient.js search cellular2D's and cellular3D's points only.
-  if (facts.family !== familyOf('cellular2D') || facts.block !== catalogue.cellular2D.block) {
+  // cell.js, edge.js and gradient.js search cellular2D's and cellular3D's points only, over the 3x3 block.
+  if (facts.family !== familyOf('cellular2D') || facts.block.from !== -1 || facts.block.to !== 1 || facts.block.quadrant) {
     throw new Error(`src/cpu: ${name}'s points or block have no CPU ${facts.returns} function yet (nearest-cells.js searches the centred mod-289 3x3 block)`);
   }
   const compute = RICH[facts.returns];
   return (point, jitter = facts.defaultJitter) => {
     readArguments(facts, point, jitter);
-    return compute(Array.from(point), jitter);
+    return compute(Array.from(point), jitter, facts.block);
   };
 }
 

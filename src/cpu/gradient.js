@@ -6,9 +6,10 @@ import { nearestCells, cellDelta } from './nearest-cells.js';
 const gradient = (delta, F) => delta.map((v) => (F > 0 ? f32(v / F) : 0));
 
 /** The gradient function of either dimension: p is [x, y] or [x, y, z]. */
-export function cellularGrad(p, jitter) {
+/** @param {Readonly<import('../catalogue.js').CellularBlock>} block the function's search block */
+export function cellularGrad(p, jitter, block) {
   jitter = f32(jitter);
-  const { F, nearest, second, pi, pf } = nearestCells(p, jitter);
+  const { F, nearest, second, pi, pf } = nearestCells(p, jitter, block);
   return {
     F,
     gradF1: gradient(cellDelta(pi, pf, nearest, jitter), F[0]),

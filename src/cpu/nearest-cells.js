@@ -4,13 +4,11 @@
 // cell search (search.js), with the GLSL's tie rule; the deltas round exactly as it does.
 import { f32, fract, mod289, permute } from './float32.js';
 import { familyOf, TABLE_ORIGIN } from './families.js';
-import { search2D, search3D } from './search.js';
+import { exactSearch } from './exact-search.js';
 import { EUCLIDEAN } from './metric.js';
-import { catalogue } from '../catalogue.js';
 
 // The cell, edge and gradient functions all search these points.
 const FAMILY = familyOf('cellular2D');
-const BLOCK = catalogue.cellular2D.block;
 
 /** P's cell mod289(floor(P)), and P inside it: fract(P) in 2D, fract(P) - 0.5 in 3D, as the GLSL. */
 export function cellOf(p) {
@@ -45,22 +43,21 @@ export function cellDelta(pi, pf, c, jitter) {
 }
 
 /**
- * F1 and F2 over the 3x3 (3x3x3) block around P, and the offsets of the cells that give
- * them, with the GLSL's tie rule: a later cell replaces an earlier one only when strictly nearer.
+ * F1 and F2 over the 3x3 (3x3x3) block around P, widened where the block asks (cellular3D's
+ * is), and the offsets of the cells that give them, with the GLSL's tie rule: a later cell
+ * replaces an earlier one only when strictly nearer.
  * @param {ArrayLike<number>} p [x, y] or [x, y, z]
  * @param {number} jitter
+ * @param {Readonly<import('../catalogue.js').CellularBlock>} block the calling function's
  * @returns {{ F: [number, number], nearest: number[], second: number[], pi: number[], pf: number[] }}
  */
-export function nearestCells(p, jitter) {
+export function nearestCells(p, jitter, block) {
   const dimensions = p.length;
   const { pi, pf } = cellOf(p);
   const coords = Array.from(p, f32);
   const cell = coords.map(Math.floor);
   const fraction = coords.map(fract);
   const winners = new Int32Array(2 * dimensions);
-  const F =
-    dimensions === 2
-      ? search2D(FAMILY, EUCLIDEAN, cell[0], cell[1], fraction[0], fraction[1], jitter, BLOCK, winners)
-      : search3D(FAMILY, EUCLIDEAN, cell[0], cell[1], cell[2], fraction[0], fraction[1], fraction[2], jitter, BLOCK, winners);
+  const F = exactSearch(FAMILY, EUCLIDEAN, cell, fraction, jitter, block, winners);
   return { F, nearest: Array.from(winners.subarray(0, dimensions)), second: Array.from(winners.subarray(dimensions)), pi, pf };
 }

@@ -21,6 +21,10 @@ const lanes = new Uint32Array(3);
 // y rows, then x. Offsets lie in -8..7, four bits each.
 const rank2D = (i, j) => ((i + 8) << 4) | (j + 8);
 const rank3D = (i, j, k) => ((k + 8) << 8) | ((j + 8) << 4) | (i + 8);
+// A widened search visits the first block, then each ring around it: the ring comes first in the rank.
+const RING_SHIFT = 12;
+/** How many rings outside `block` (moved by s) the offset v lies on its axis. */
+const ringOf = (block, v, s) => Math.max(0, block.from + s - v, v - block.to - s);
 
 /** The z offset of a lifted 2D family's point: its table's for a mod-289 hash h, else pcg3d's third lane's. */
 function liftOf(family, h) {
@@ -48,9 +52,11 @@ function writeWinners(winners, dimension, r1, r2) {
  * @param {number} jitter
  * @param {Readonly<import('../catalogue.js').CellularBlock>} block
  * @param {Int32Array | null} [winners] receives the nearest cell's offsets, then the second's
+ * @param {Readonly<import('../catalogue.js').CellularBlock> | null} [first] where this search
+ *   widens a smaller one, that block: the GLSL visits its cells first, then ring by ring
  * @returns {[number, number]} [F1, F2] under the metric, float32 values
  */
-export function search2D(family, metric, cellX, cellY, fx, fy, jitter, block, winners = null) {
+export function search2D(family, metric, cellX, cellY, fx, fy, jitter, block, winners = null, first = null) {
   const { hash, anchor, lifted, offsetX, offsetY, scale, bias, reach, period, seed } = family;
   const scaleXY = scale[0];
   const biasXY = bias[0];
@@ -92,7 +98,7 @@ export function search2D(family, metric, cellX, cellY, fx, fy, jitter, block, wi
       const dy = f32(cy + f32(jitter * oy));
       const d = lifted ? compare3(dx, dy, f32(jitter * liftOf(family, h)), metric) : metric === EUCLIDEAN ? f32(f32(dx * dx) + f32(dy * dy)) : compare2(dx, dy, metric);
       if (d > f2) continue;
-      const r = rank2D(i, j);
+      const r = first ? rank2D(i, j) | (Math.max(ringOf(first, i, sx), ringOf(first, j, sy)) << RING_SHIFT) : rank2D(i, j);
       if (d < f1 || (d === f1 && r < r1)) {
         f2 = f1;
         r2 = r1;
@@ -121,9 +127,10 @@ export function search2D(family, metric, cellX, cellY, fx, fy, jitter, block, wi
  * @param {number} jitter
  * @param {Readonly<import('../catalogue.js').CellularBlock>} block
  * @param {Int32Array | null} [winners] receives the nearest cell's offsets, then the second's
+ * @param {Readonly<import('../catalogue.js').CellularBlock> | null} [first] as search2D's
  * @returns {[number, number]} [F1, F2] under the metric, float32 values
  */
-export function search3D(family, metric, cellX, cellY, cellZ, fx, fy, fz, jitter, block, winners = null) {
+export function search3D(family, metric, cellX, cellY, cellZ, fx, fy, fz, jitter, block, winners = null, first = null) {
   const { hash, anchor, offsetX, offsetY, offsetZ, scale, bias, reach, period, seed } = family;
   jitter = f32(jitter);
   const reachX = jitter * reach[0] + REACH_MARGIN;
@@ -176,7 +183,7 @@ export function search3D(family, metric, cellX, cellY, cellZ, fx, fy, fz, jitter
         }
         const d = compare3(f32(cx + f32(jitter * ox)), f32(cy + f32(jitter * oy)), f32(cz + f32(jitter * oz)), metric);
         if (d > f2) continue;
-        const r = rank3D(i, j, k);
+        const r = first ? rank3D(i, j, k) | (Math.max(ringOf(first, i, sx), ringOf(first, j, sy), ringOf(first, k, sz)) << RING_SHIFT) : rank3D(i, j, k);
         if (d < f1 || (d === f1 && r < r1)) {
           f2 = f1;
           r2 = r1;

@@ -1,0 +1,34 @@
+// webgl-cellular: how near P any feature point outside a search block can be, so that a
+// search can tell, from its F1, whether a point outside could be nearer, and add a ring of
+// cells only then. Used by the functions that are exact in F1 at every jitter.
+//
+// Every feature point lies within jitter * 3/7 of its cell's anchor on each axis (5/12 on z,
+// less). A point is at least as far from P, in every metric here, as along any one axis.
+// The bounds give up 1/1024 of a cell, far more than the float32 rounding of them and of the
+// distances they are compared with (a few parts in 10^7), so "F1 <= bound" in float32
+// proves that no point outside is nearer. Pc is fract(P) - 0.5, P relative to its cell's centre.
+#ifndef CELLULAR_OUTSIDE_GLSL
+#define CELLULAR_OUTSIDE_GLSL
+
+// The 3x3 (3x3x3) block around P's cell, grown by "rings" rings: the anchors outside it are
+// at least 2 + rings - |Pc| away on every axis, so on the axis P leans farthest on, that.
+float cellularOutsideBlock(vec2 Pc, float rings, float jitter) {
+  return (rings + (2.0 - 1.0 / 1024.0)) - jitter * (3.0 / 7.0) - max(abs(Pc.x), abs(Pc.y));
+}
+
+float cellularOutsideBlock(vec3 Pc, float rings, float jitter) {
+  return (rings + (2.0 - 1.0 / 1024.0)) - jitter * (3.0 / 7.0) - max(max(abs(Pc.x), abs(Pc.y)), abs(Pc.z));
+}
+
+// The 2x2 (2x2x2) block picked by P's quadrant (octant), grown by "rings" rings: on each
+// axis P lies between the block's two anchors, |Pc| from the nearer, so the anchors outside
+// are at least 1 + rings + |Pc| away; on the axis P leans least on, that.
+float cellularOutsideQuadrant(vec2 Pc, float rings, float jitter) {
+  return (rings + (1.0 - 1.0 / 1024.0)) - jitter * (3.0 / 7.0) + min(abs(Pc.x), abs(Pc.y));
+}
+
+float cellularOutsideQuadrant(vec3 Pc, float rings, float jitter) {
+  return (rings + (1.0 - 1.0 / 1024.0)) - jitter * (3.0 / 7.0) + min(min(abs(Pc.x), abs(Pc.y)), abs(Pc.z));
+}
+
+#endif
