@@ -33,6 +33,17 @@ export const layouts = Object.freeze({
   cellular2x2: { dimension: 2, anchor: 0.5, offset: (h) => [(h % 7) / 7 + 1 / 14, (Math.floor(h / 7) % 7) / 7 + 1 / 14], block: { from: 0, to: 1 } },
   cellular3D: { dimension: 3, anchor: 0.5, offset: (h) => [...centredXY(h), Math.floor(h / 49) / 6 - 5 / 12], block: { from: -1, to: 1 } },
   cellular2x2x2: { dimension: 3, anchor: 0, offset: (h) => [...centredXY(h), Math.floor(h / 49) / 6 - 5 / 12], block: { from: 0, to: 1 } },
+  // Beyond the source: cellular2D's cells and hash, each point lifted off the plane of P by the 3D z offset.
+  cellularSlice2D: { dimension: 2, lifted: true, anchor: 0.5, offset: (h) => [...centredXY(h), Math.floor(h / 49) / 6 - 5 / 12], block: { from: -1, to: 1 } },
+});
+
+/** The functions whose F1 is the walked search's: the same points, hash and block. */
+export const walkedFunctions = Object.freeze({
+  cellular2D: ['cellular2D', 'cellular2DCell', 'cellular2DEdge', 'cellular2DGrad'],
+  cellular2x2: ['cellular2x2'],
+  cellular3D: ['cellular3D'],
+  cellular2x2x2: ['cellular2x2x2'],
+  cellularSlice2D: ['cellularSlice2D'],
 });
 
 /** The cell hash of the source document: the permute chain over the cell's coordinates. */
@@ -67,16 +78,17 @@ function prepare(layout) {
  * of spacing g with a margin of g·√n proves F1 < gap everywhere. Throws if it fails.
  */
 function ringBound(layout, offsets, inner) {
-  const { dimension, anchor, block } = layout;
+  const { dimension, anchor, block, lifted } = layout;
   const low = Array.from({ length: dimension }, (_, a) => Math.min(0, ...offsets.map((o) => -o[a])));
   const high = Array.from({ length: dimension }, (_, a) => Math.max(0, ...offsets.map((o) => -o[a])));
+  const lift = lifted ? Math.max(...offsets.map((o) => Math.abs(o[dimension]))) : 0;
   const steps = 32;
   const margin = Math.sqrt(dimension) / steps;
   let tightest = Infinity;
   let P = [[]];
   for (let axis = 0; axis < dimension; axis++) P = P.flatMap((p) => Array.from({ length: steps + 1 }, (_, k) => [...p, k / steps]));
   for (const p of P) {
-    const f1Bound = Math.min(...inner.map((c) => Math.hypot(...c.map((v, a) => Math.max(Math.abs(p[a] - (v + anchor + low[a])), Math.abs(p[a] - (v + anchor + high[a])))))));
+    const f1Bound = Math.min(...inner.map((c) => Math.hypot(lift, ...c.map((v, a) => Math.max(Math.abs(p[a] - (v + anchor + low[a])), Math.abs(p[a] - (v + anchor + high[a])))))));
     const gap = Math.min(...p.map((v, a) => Math.min(block.to + 2 + anchor + low[a] - v, v - (block.from - 2 + anchor + high[a]))));
     tightest = Math.min(tightest, gap - f1Bound);
   }
@@ -142,19 +154,25 @@ const strideOf = (offset) => offset.reduce((n, v) => n * SIDE + v, 0);
 /**
  * Walks every cell of the period (or the cells given).
  * @param {keyof typeof layouts} name
- * @param {{ jitterCap?: number, depth?: number, cells?: Iterable<number[]> | null, onMiss?: (miss: object) => void, onUnresolved?: (piece: object) => void }} [options]
+ * @param {{ jitterCap?: number, depth?: number, cells?: Iterable<number[]> | null, onMiss?: (miss: object) => void, onUnresolved?: (piece: object) => void, sample?: { jitter: number, points: number, random: () => number } | null }} [options]
  *   jitterCap: the largest jitter checked; depth: how many halvings a flagged piece may take;
- *   cells: walk only these cells, each in 0..288 per axis (default: the whole period)
+ *   cells: walk only these cells, each in 0..288 per axis (default: the whole period);
+ *   sample: instead, at one jitter, flag the cells where a miss is possible and measure
+ *   misses at `points` random P in each flagged cell (the others provably have none)
  * @returns {{ cells: number, flagged: number, unresolved: number, firstMiss: object | null, provenUpTo: number, ringMargin: number }}
  *   provenUpTo: no walked cell has a miss at any jitter below it; firstMiss: the least-jitter
  *   miss found (its cell, P in the cell, the jitter, the block's F1 and the true F1)
  */
-export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMiss = () => {}, onUnresolved = () => {} } = {}) {
+export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMiss = () => {}, onUnresolved = () => {}, sample = null } = {}) {
+  if (sample) jitterCap = sample.jitter;
+  const jitterFloor = sample ? sample.jitter : 0;
   const layout = prepare(layouts[name]);
-  const { dimension, anchor, offsets, inner, outer, block } = layout;
+  const { dimension, anchor, offsets, inner, outer, block, lifted } = layout;
   const hashes = hashesOf(dimension);
-  const innerAnchors = inner.map((c) => c.map((v) => v + anchor));
-  const outerAnchors = outer.map((c) => c.map((v) => v + anchor));
+  // A lifted layout's points, and P, gain a z coordinate: P's is 0, the points' anchor 0.
+  const space = lifted ? [0] : [];
+  const innerAnchors = inner.map((c) => [...c.map((v) => v + anchor), ...space]);
+  const outerAnchors = outer.map((c) => [...c.map((v) => v + anchor), ...space]);
   const innerStrides = inner.map(strideOf);
   const outerStrides = outer.map(strideOf);
   // For each outer point, the inner ones by distance between anchors: the one beside it first.
@@ -162,15 +180,15 @@ export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMis
   const order = outer.map((q) => inner.map((_, i) => i).sort((i, k) => squaredGap(inner[i], q) - squaredGap(inner[k], q)));
   const innerOffsets = new Array(inner.length);
   const outerOffsets = new Array(outer.length);
-  const unitLo = new Array(dimension).fill(0);
-  const unitHi = new Array(dimension).fill(1);
+  const unitLo = [...new Array(dimension).fill(0), ...space];
+  const unitHi = [...new Array(dimension).fill(1), ...space];
   // Whether each outer point survives its nearest inner point over the whole cell and jitters
   // up to the cap, for every pair of hashes: the common case, read from a table.
   const beside = new Uint8Array(outer.length * SIZE * SIZE);
   outer.forEach((_, o) => {
     const p = innerAnchors[order[o][0]];
     for (let hq = 0; hq < SIZE; hq++) {
-      for (let hp = 0; hp < SIZE; hp++) beside[(o * SIZE + hq) * SIZE + hp] = largestGain(p, offsets[hp], outerAnchors[o], offsets[hq], unitLo, unitHi, 0, jitterCap) > TIE ? 1 : 0;
+      for (let hp = 0; hp < SIZE; hp++) beside[(o * SIZE + hq) * SIZE + hp] = largestGain(p, offsets[hp], outerAnchors[o], offsets[hq], unitLo, unitHi, jitterFloor, jitterCap) > TIE ? 1 : 0;
     }
   });
 
@@ -180,6 +198,20 @@ export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMis
   let walked = 0;
   let flagged = 0;
   let unresolved = 0;
+
+  const sampled = { points: 0, misses: 0, largestError: 0 };
+  const sampleCell = (cell) => {
+    for (let n = 0; n < sample.points; n++) {
+      const P = unitLo.map((v, a) => (a < dimension ? sample.random() : v));
+      const miss = missAt(P, sample.jitter, cell);
+      sampled.points++;
+      if (miss) {
+        sampled.misses++;
+        sampled.largestError = Math.max(sampled.largestError, miss.blockF1 - miss.trueF1);
+        onMiss(miss);
+      }
+    }
+  };
 
   const survives = (o, lo, hi, j0, j1) => {
     for (const i of order[o]) if (largestGain(innerAnchors[i], innerOffsets[i], outerAnchors[o], outerOffsets[o], lo, hi, j0, j1) <= TIE) return false;
@@ -191,7 +223,7 @@ export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMis
     for (let i = 0; i < inner.length; i++) f1 = Math.min(f1, squaredDistance(P, innerAnchors[i], innerOffsets[i], j));
     let best = Infinity;
     for (let o = 0; o < outer.length; o++) best = Math.min(best, squaredDistance(P, outerAnchors[o], outerOffsets[o], j));
-    return best < f1 - TIE ? { cell, P, jitter: j, blockF1: Math.sqrt(f1), trueF1: Math.sqrt(best) } : null;
+    return best < f1 - TIE ? { cell: [...cell], P, jitter: j, blockF1: Math.sqrt(f1), trueF1: Math.sqrt(best) } : null;
   };
 
   const resolve = (cell, candidates) => {
@@ -214,7 +246,7 @@ export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMis
         } else {
           unresolved++;
           provenUpTo = Math.min(provenUpTo, piece.j0);
-          onUnresolved({ cell, lo: piece.lo, hi: piece.hi, j0: piece.j0, j1, outer: left.map((o) => outer[o]) });
+          onUnresolved({ cell: [...cell], lo: piece.lo, hi: piece.hi, j0: piece.j0, j1, outer: left.map((o) => outer[o]) });
         }
         continue;
       }
@@ -244,11 +276,12 @@ export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMis
         for (let k = 0; k < outer.length; k++) outerOffsets[k] = offsets[hashes[at + outerStrides[k]]];
         loaded = true;
       }
-      if (survives(o, unitLo, unitHi, 0, cap)) candidates.push(o);
+      if (survives(o, unitLo, unitHi, jitterFloor, cap)) candidates.push(o);
     }
     if (candidates.length === 0) return;
     flagged++;
-    resolve(cell, candidates.slice());
+    if (sample) sampleCell(cell);
+    else resolve(cell, candidates.slice());
   };
 
   if (cells) for (const cell of cells) walkCell(cell);
@@ -260,5 +293,6 @@ export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMis
       walkCell(cell);
     }
   }
-  return { cells: walked, flagged, unresolved, firstMiss, provenUpTo: Math.min(provenUpTo, cap), ringMargin: layout.ringMargin, block };
+  if (sample) return { cells: walked, flagged, ...sampled, rate: sampled.misses / (sample.points * walked), ringMargin: layout.ringMargin };
+  return { cells: walked, flagged, unresolved, firstMiss, provenUpTo: Math.min(provenUpTo, cap), ringMargin: layout.ringMargin };
 }

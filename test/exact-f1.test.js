@@ -1,6 +1,7 @@
-// The 2x2 and 2x2x2 searches picked by quadrant find the exact F1 at every jitter up to
-// their bound (7/12 in 2D, 42/107 in 3D; the argument is in their GLSL headers), and not
-// above it. "Exact" is bit for bit: the fast search and the brute force compute each
+// The 2x2 and 2x2x2 searches picked by quadrant: their block alone holds the exact F1 at
+// every jitter up to their bound (7/12 in 2D, 42/107 in 3D; the argument is in their GLSL
+// headers), and not above it, where the Exact functions add the ring around the block, so
+// they stay exact. "Exact" is bit for bit: the fast search and the brute force compute each
 // point's distance the same way, so a missed nearest point shows as any difference.
 // The reference cellular2x2x2 is in the list too: its points sit symmetrically about each
 // cube's lower corner, and the 8 corners it searches always surround P, so the same
@@ -17,6 +18,9 @@
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { catalogue } from '../src/catalogue.js';
+import { familyOf } from '../src/cpu/families.js';
+import { exactSearch } from '../src/cpu/exact-search.js';
+import { EUCLIDEAN } from '../src/cpu/metric.js';
 import { worstPoints } from './worst-points.js';
 
 const BOUND_2D = 7 / 12;
@@ -39,14 +43,23 @@ const TIE = 2 ** -16;
 // A thousandth above the bound: where the tight case, if the hash holds it, must miss.
 const ABOVE = 1 + 2 ** -10;
 
-/** The indices of the points where the fast search's F1 is not the brute force's. */
-function wrongF1(variant, jitter, points) {
+/** F1 of the function's block alone, without the rings an Exact function adds above its bound. */
+function blockAlone(variant) {
+  const family = familyOf(variant);
+  const block = { ...catalogue[variant].block, rings: 0 };
+  return (p, jitter) => {
+    const cell = p.map(Math.floor);
+    return exactSearch(family, EUCLIDEAN, cell, p.map((v, axis) => Math.fround(v - cell[axis])), jitter, block);
+  };
+}
+
+/** The indices of the points where `search` (the function, or its block alone) gives an F1 that is not the brute force's. */
+function wrongF1(variant, jitter, points, search = cpu[variant]) {
   const components = catalogue[variant].dimension;
-  const fast = cpu[variant];
   const wrong = [];
   for (let i = 0; i < points.length; i += components) {
     const p = Array.from(points.subarray(i, i + components));
-    if (fast(p, jitter)[0] !== cpu.bruteForce(variant, p, jitter)[0]) wrong.push(i / components);
+    if (search(p, jitter)[0] !== cpu.bruteForce(variant, p, jitter)[0]) wrong.push(i / components);
   }
   return wrong;
 }
@@ -77,12 +90,14 @@ describe.each(cases)('%s', (...spec) => {
     expect(wrong.length, `${variant}, jitter ${jitter.toFixed(4)}: wrong F1 at ${wrong.length} of ${POINTS} points, lowest margin ${margins[0].toExponential(2)}`).toBe(0);
   });
 
-  test('F1 is wrong at jitter 1, above the bound, exactly where the model puts a point beyond the block nearer', () => {
+  const exact = catalogue[variant].block.rings > 0;
+  test(`at jitter 1, above the bound, the block alone is wrong exactly where the model puts a point beyond it nearer${exact ? '; the function, with its ring, is right everywhere' : ''}`, () => {
     const { points, margins } = worstAt(spec, 1);
     const nearerOutside = margins.flatMap((margin, n) => (margin < -TIE ? [n] : []));
     expect(nearerOutside.length).toBeGreaterThan(0);
     const undecided = new Set(margins.flatMap((margin, n) => (Math.abs(margin) <= TIE ? [n] : [])));
-    expect(wrongF1(variant, 1, points).filter((n) => !undecided.has(n))).toEqual(nearerOutside);
+    expect(wrongF1(variant, 1, points, exact ? blockAlone(variant) : cpu[variant]).filter((n) => !undecided.has(n))).toEqual(nearerOutside);
+    if (exact) expect(wrongF1(variant, 1, points)).toEqual([]);
   });
 });
 
@@ -90,10 +105,11 @@ describe.each(cases)('%s', (...spec) => {
 // the outside one's at its extreme towards it. cellular2x2Exact's hash has 7 offsets per
 // axis, the extremes among them, and its period holds every neighbourhood: the case is
 // there. (The other hashes' windows come no closer than the lowest margins reported above.)
-test('cellular2x2Exact: the bound is tight: the worst point is a tie, and a thousandth above the bound F1 is wrong there', () => {
+test('cellular2x2Exact: the bound is tight: the worst point is a tie, and a thousandth above the bound the block alone is wrong there, the function right', () => {
   const spec = cases[0];
   const [variant, bound] = spec;
   const { points, margins } = worstAt(spec, bound);
   expect(Math.abs(margins[0]), `lowest margin at the bound ${margins[0].toExponential(2)}`).toBeLessThanOrEqual(TIE);
-  expect(wrongF1(variant, bound * ABOVE, points.subarray(0, 2))).toEqual([0]);
+  expect(wrongF1(variant, bound * ABOVE, points.subarray(0, 2), blockAlone(variant))).toEqual([0]);
+  expect(wrongF1(variant, bound * ABOVE, points.subarray(0, 2))).toEqual([]);
 });

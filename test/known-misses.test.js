@@ -1,26 +1,57 @@
-// Points where a function's F1 is not the true F1, found by an independent float64 brute
-// force: kept so that no document calls these functions exact again. The reference code
-// returns the same values at these points.
-import { expect, test } from 'vitest';
+// Points where a search block misses the nearest feature point: one found by an independent
+// float64 brute force (the issue that made the exact functions exact), the others by this
+// project's searches (the period walk's random points in flagged cells, bench/period-walk.js,
+// for cellular3D; points near the block's faces above the bound for the 2x2 Exact searches).
+// At each, the reference cellular3D keeps the reference code's wrong F1, and every function
+// that claims exact F1 gets the true one: F1 equal to the brute force, its edge distance
+// non-negative and within 1e-5 of the float64 truth, its gradient towards the true nearest point.
+import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
+import { catalogue } from '../src/catalogue.js';
+import { familyOf } from '../src/cpu/families.js';
+import { exactSearch } from '../src/cpu/exact-search.js';
+import { EUCLIDEAN } from '../src/cpu/metric.js';
+import { exactEdge } from './voronoi.js';
+import { MISSES_3D, MISSES_BEYOND_BLOCK } from './miss-points.js';
 
-test('cellular3D at jitter 1: a point two cubes away is nearer than the 3x3x3 block finds', () => {
-  const P = [56.01984405517578, 66.118560791015625, 99.85386657714844];
-  const [F1] = cpu.cellular3D(P, 1);
-  const [trueF1] = cpu.bruteForce('cellular3D', P, 1);
-  // The independent check found F1 1.10190749 against a true 1.1003761 (float64).
-  expect(F1).toBeCloseTo(1.1019075, 6);
-  expect(trueF1).toBeCloseTo(1.100376, 5);
-  expect(F1 - trueF1).toBeGreaterThan(1e-3);
-  // The edge distance inherits the wrong nearest point: it comes out negative.
-  expect(cpu.cellular3DEdge(P, 1)).toBeLessThan(0);
+/** F1 over the function's block alone, as if it had no rings: what the search would give without them. */
+function blockAloneF1(name, point) {
+  const split = Array.isArray(point) ? { cell: point.map(Math.floor), fraction: point.map((v) => Math.fround(v - Math.floor(v))) } : point;
+  return exactSearch(familyOf(name), EUCLIDEAN, split.cell, split.fraction, 1, { ...catalogue[name].block, rings: 0 })[0];
+}
+
+describe.each(MISSES_3D)('cellular3D points, jitter 1: P = %j', (P, blockF1, trueF1) => {
+  test('cellular3D keeps the reference code\'s F1 from the 3x3x3 block: a cube two away is nearer', () => {
+    expect(cpu.cellular3D(P, 1)[0]).toBeCloseTo(blockF1, 6);
+    expect(cpu.bruteForce('cellular3D', P, 1)[0]).toBeCloseTo(trueF1, 5);
+  });
+
+  test('cellular3DCell and cellular3DGrad find the true nearest point, and their F equals the brute force', () => {
+    const truth = cpu.bruteForce('cellular3D', P, 1);
+    const cell = cpu.cellular3DCell(P, 1);
+    const grad = cpu.cellular3DGrad(P, 1);
+    expect(cell.F).toEqual(truth);
+    expect(grad.F).toEqual(truth);
+    // The nearest point's position is rounded to float32 at |P| (6e-5 near 1000); a wrong
+    // nearest point would be a cell away.
+    const spacing = 2e-4;
+    expect(Math.abs(Math.hypot(...P.map((v, axis) => v - cell.nearest[axis])) - trueF1)).toBeLessThan(spacing);
+    // gradF1 = (P - nearest) / F1: stepping back F1 along it from P lands on the true nearest point.
+    grad.gradF1.forEach((g, axis) => expect(Math.abs(P[axis] - g * truth[0] - cell.nearest[axis])).toBeLessThan(spacing));
+  });
+
+  test('cellular3DEdge is non-negative and within 1e-5 of the float64 edge distance', () => {
+    const edge = cpu.cellular3DEdge(P, 1);
+    expect(edge).toBeGreaterThanOrEqual(0);
+    expect(Math.abs(edge - exactEdge(P, 1, 4).edge)).toBeLessThanOrEqual(1e-5);
+  });
 });
 
-test('cellular2DInt at jitter 1: a point two cells away is nearer than the 3x3 block finds', () => {
-  const P = { cell: [-841220263, 293161120], fraction: [0.993475616, 0.112638317] };
-  const [F1] = cpu.cellular2DInt(P, 1);
-  const [trueF1] = cpu.bruteForce('cellular2DInt', P, 1);
-  expect(F1).toBeCloseTo(1.1013139, 6);
-  expect(trueF1).toBeCloseTo(1.0838423, 6);
-  expect(F1 - trueF1).toBeGreaterThan(1e-2);
+describe.each(MISSES_BEYOND_BLOCK)('%s at jitter 1: P = %j', (name, P, blockF1, trueF1) => {
+  test('the block alone misses a nearer point outside it; the function adds the ring and finds it', () => {
+    expect(blockAloneF1(name, P)).toBeCloseTo(blockF1, 6);
+    const truth = cpu.bruteForce(name, P, 1);
+    expect(truth[0]).toBeCloseTo(trueF1, 6);
+    expect(cpu[name](P, 1)).toEqual(truth);
+  });
 });

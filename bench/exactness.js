@@ -1,0 +1,57 @@
+#!/usr/bin/env node
+// npm run accuracy, second part: the exhaustive walks (period-walk.js). For each mod-289
+// search whose F1 is not made exact by a wider search where needed, it finds the largest
+// jitter up to which F1 is proven exact over the hash's whole period, the first miss above
+// it, and, at each table jitter above it, the miss rate: misses at random points of the
+// cells the walk flags at that jitter (every other cell provably has none), over all cells.
+// Writes bench/results/exactness.json, which npm run readme reads.
+// Usage: node bench/exactness.js [--depth N] [--points N]
+import { writeFileSync, mkdirSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { layouts, walkPeriod, walkedFunctions, TIE } from './period-walk.js';
+import { JITTERS } from './accuracy.js';
+import { random } from '../test/random.js';
+
+/** In 3D the miss rate is measured on every 16th cell of the period (x + 7y + 31z ≡ 0 mod 16). */
+const RATE_STRIDE = 16;
+
+function* everySixteenthCell() {
+  for (let x = 0; x < 289; x++) for (let y = 0; y < 289; y++) for (let z = 0; z < 289; z++) if ((x + 7 * y + 31 * z) % RATE_STRIDE === 0) yield [x, y, z];
+}
+
+/**
+ * The walk of one layout, and its miss rates above the proven jitter.
+ * @param {keyof typeof layouts} name
+ * @param {{ depth: number, points: number, log?: (line: string) => void }} options
+ */
+export function exactness(name, { depth, points, log = () => {} }) {
+  let started = performance.now();
+  const walk = walkPeriod(name, { depth });
+  log(`${name}: walked ${walk.cells} cells in ${((performance.now() - started) / 1000).toFixed(0)} s; exact up to jitter ${walk.provenUpTo.toFixed(4)}`);
+  const rates = [];
+  for (const jitter of JITTERS.filter((j) => j > walk.provenUpTo)) {
+    started = performance.now();
+    const cells = layouts[name].dimension === 3 ? everySixteenthCell() : null;
+    const rate = walkPeriod(name, { cells, sample: { jitter, points, random: random(7) } });
+    rates.push({ jitter, ...rate, cellShare: layouts[name].dimension === 3 ? 1 / RATE_STRIDE : 1 });
+    log(`  jitter ${jitter}: ${rate.misses} misses at ${rate.points} points of ${rate.flagged} flagged cells, ${((performance.now() - started) / 1000).toFixed(0)} s`);
+  }
+  return { name, functions: walkedFunctions[name], ...walk, rates };
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const option = (flag, fallback) => {
+    const at = process.argv.indexOf(flag);
+    const value = at > 0 ? Number(process.argv[at + 1]) : fallback;
+    if (!Number.isInteger(value) || value < 1) throw new Error(`${flag} must be a positive integer, got ${process.argv[at + 1]}`);
+    return value;
+  };
+  const depth = option('--depth', 8);
+  const points = option('--points', 16);
+  const walks = Object.keys(layouts).map((name) => exactness(name, { depth, points, log: (line) => console.error(line) }));
+  const path = join(dirname(fileURLToPath(import.meta.url)), 'results', 'exactness.json');
+  mkdirSync(dirname(path), { recursive: true });
+  writeFileSync(path, JSON.stringify({ depth, points, tie: TIE, rateStride: RATE_STRIDE, node: process.version, walks }, null, 2) + '\n');
+  console.log(`wrote ${path}`);
+}

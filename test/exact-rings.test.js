@@ -1,0 +1,90 @@
+// The rings of the exact searches on the GPU: at points where F1 exceeds the bound, so the
+// GLSL searches the ring beyond the block, the GPU agrees with the CPU reference, and some
+// of those points are real misses of the block alone. The rings are rare at jitter 1 in
+// Euclidean 3D (about 1 point in 10^5), so those points come from around the known misses
+// (known-misses.test.js); under the Manhattan metric and in the 2x2 Exact searches above
+// their bound, random points take the ring often.
+import { afterAll, describe, expect, test } from 'vitest';
+import { catalogue } from '../src/catalogue.js';
+import { familyOf, tiledFamily } from '../src/cpu/families.js';
+import { exactSearch, outsideBound } from '../src/cpu/exact-search.js';
+import { metricCodes } from '../src/cpu/metric.js';
+import { webgl2 } from './gl.js';
+import { random } from './random.js';
+import { compare, disposeSamplers, expectAgreement } from './gpu-compare.js';
+import { MISSES_3D, MISSES_BEYOND_BLOCK } from './miss-points.js';
+
+const TOLERANCE = 1e-5;
+const COUNT = 4096; // points per case
+const NEAR = 0.02; // how far, in cells, the points around a miss spread
+
+const gl = webgl2();
+afterAll(disposeSamplers);
+
+/** Whether the search of `name` at this cell and fraction takes its first ring, and whether the block alone misses F1 there. */
+function ringFacts(name, metric, cell, fraction, jitter) {
+  const { block, role, dimension } = catalogue[name];
+  const family = role === 'configurable' ? tiledFamily(Array(dimension).fill(289), 0) : familyOf(name);
+  const alone = exactSearch(family, metricCodes[metric], cell, fraction, jitter, { ...block, rings: 0 })[0];
+  const ring = Math.fround(jitter) > Math.fround(block.provenFrom) && alone > outsideBound(block, 0, fraction, Math.fround(jitter));
+  return { ring, missed: alone !== exactSearch(family, metricCodes[metric], cell, fraction, jitter, block)[0] };
+}
+
+/** COUNT points spread NEAR around P (float32), as the sampler takes them, with how many take the ring and how many the block alone misses. */
+function around(name, P) {
+  const next = random(3);
+  const split = Array.isArray(P) ? null : P;
+  const base = split ? split.fraction : P;
+  const components = base.length;
+  const points = new Float32Array(COUNT * components);
+  const cells = split ? new Int32Array(COUNT * components) : null;
+  let rings = 0;
+  let misses = 0;
+  for (let n = 0; n < COUNT; n++) {
+    const p = base.map((v) => Math.fround(v + (next() * 2 - 1) * NEAR));
+    // An integer cell's fraction stays in [0, 1).
+    const fraction = split ? p.map((v) => Math.fround(Math.min(Math.max(v, 0), 1 - 2 ** -24))) : p.map((v) => Math.fround(v - Math.floor(v)));
+    const cell = split ? split.cell : p.map(Math.floor);
+    points.set(split ? fraction : p, n * components);
+    if (cells) cells.set(cell, n * components);
+    const facts = ringFacts(name, 'euclidean', cell, fraction, 1);
+    if (facts.ring) rings++;
+    if (facts.missed) misses++;
+  }
+  return { input: cells ? { cells, fractions: points } : points, rings, misses };
+}
+
+describe.each(['cellular3D', 'cellular3DCell', 'cellular3DEdge', 'cellular3DGrad'])('%s around the known misses, jitter 1', (name) => {
+  test.each(MISSES_3D.map(([P]) => [P]))('P = %j', (P) => {
+    const { input, rings, misses } = around('cellular3DCell', P);
+    const label = `${name} around ${P}: ${rings} of ${COUNT} points take the ring, the block alone misses at ${misses}`;
+    if (name !== 'cellular3D') expect(misses, label).toBeGreaterThan(0);
+    expectAgreement(compare(gl, name, input, { jitter: 1 }), label, TOLERANCE);
+  });
+});
+
+test.each(MISSES_BEYOND_BLOCK.map(([name, P]) => [name, P]))('%s around %j, jitter 1', (name, P) => {
+  const { input, rings, misses } = around(name, P);
+  const label = `${name}: ${rings} of ${COUNT} points take the ring, the block alone misses at ${misses}`;
+  expect(misses, label).toBeGreaterThan(0);
+  expectAgreement(compare(gl, name, input, { jitter: 1 }), label, TOLERANCE);
+});
+
+test.each([
+  ['cellular2D', 'manhattan', 2],
+  ['cellular3D', 'manhattan', 3],
+  ['cellular2D', 'euclidean', 2],
+  ['cellular3D', 'chebyshev', 3],
+])('cellularPeriodic (%s) under %s on random points, jitter 1, rings included', (variant, metric, components) => {
+  const drawn = catalogue[variant].configurable;
+  const next = random(5);
+  const points = Float32Array.from({ length: COUNT * components }, () => Math.fround((next() * 2 - 1) * 300));
+  let rings = 0;
+  for (let n = 0; n < COUNT; n++) {
+    const p = Array.from(points.subarray(n * components, (n + 1) * components));
+    if (ringFacts(drawn, metric, p.map(Math.floor), p.map((v) => Math.fround(v - Math.floor(v))), 1).ring) rings++;
+  }
+  const label = `${drawn} ${metric}: ${rings} of ${COUNT} points take the ring`;
+  if (metric === 'manhattan') expect(rings, label).toBeGreaterThan(0);
+  expectAgreement(compare(gl, variant, points, { jitter: 1, configurable: true, metric }), label, TOLERANCE);
+});
