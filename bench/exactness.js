@@ -12,6 +12,42 @@ import { fileURLToPath } from 'node:url';
 import { layouts, walkPeriod, walkedFunctions, TIE } from './period-walk.js';
 import { JITTERS } from './accuracy.js';
 import { random } from '../test/random.js';
+import { catalogue, metrics } from '../src/catalogue.js';
+import { familyOf, tiledFamily } from '../src/cpu/families.js';
+import { exactSearch, outsideBound } from '../src/cpu/exact-search.js';
+import { metricCodes } from '../src/cpu/metric.js';
+
+/** Random points per function, metric and jitter for the share that takes a ring. */
+const RING_POINTS = 100_000;
+
+/**
+ * How often each function with rings takes one: the share of random points (in
+ * [-1000, 1000)ⁿ) where the block's F1 exceeds the bound, per metric it takes and jitter.
+ */
+export function ringShares(points = RING_POINTS) {
+  const rows = [];
+  for (const [name, { block, dimension, role }] of Object.entries(catalogue)) {
+    if (block.rings === 0) continue;
+    for (const metric of role === 'configurable' ? Object.keys(metrics) : ['euclidean']) {
+      const family = role === 'configurable' ? tiledFamily(Array(dimension).fill(289), 0) : familyOf(name);
+      const shares = JITTERS.map((jitter) => {
+        const next = random(13);
+        let taken = 0;
+        for (let n = 0; n < points; n++) {
+          const p = Array.from({ length: dimension }, () => Math.fround((next() * 2 - 1) * 1000));
+          const cell = p.map(Math.floor);
+          const fraction = p.map((v, axis) => Math.fround(v - cell[axis]));
+          if (!(Math.fround(jitter) > Math.fround(block.provenFrom))) continue;
+          const F1 = exactSearch(family, metricCodes[metric], cell, fraction, jitter, { ...block, rings: 0 })[0];
+          if (F1 > outsideBound(block, 0, fraction, Math.fround(jitter))) taken++;
+        }
+        return { jitter, share: taken / points };
+      });
+      rows.push({ name, metric, points, shares });
+    }
+  }
+  return rows;
+}
 
 /** In 3D the miss rate is measured on every 16th cell of the period (x + 7y + 31z ≡ 0 mod 16). */
 const RATE_STRIDE = 16;
@@ -49,9 +85,10 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   };
   const depth = option('--depth', 8);
   const points = option('--points', 16);
+  const rings = ringShares();
   const walks = Object.keys(layouts).map((name) => exactness(name, { depth, points, log: (line) => console.error(line) }));
   const path = join(dirname(fileURLToPath(import.meta.url)), 'results', 'exactness.json');
   mkdirSync(dirname(path), { recursive: true });
-  writeFileSync(path, JSON.stringify({ depth, points, tie: TIE, rateStride: RATE_STRIDE, node: process.version, walks }, null, 2) + '\n');
+  writeFileSync(path, JSON.stringify({ depth, points, tie: TIE, rateStride: RATE_STRIDE, node: process.version, rings, walks }, null, 2) + '\n');
   console.log(`wrote ${path}`);
 }

@@ -28,7 +28,32 @@ const BENCHMARKS_END = '<!-- end of benchmarks -->';
 const exponent = (x) => (x === 0 ? '0' : x.toExponential(1));
 const power = (x) => `2^${Math.log2(x)}`;
 
-function accuracyTable(accuracy) {
+const rateText = (rate) => (rate === 0 ? '0' : `${(100 * rate).toPrecision(2)}%`);
+
+/** The walk that covers a function's F1, if one does. */
+const walkOf = (exactness, variant) => exactness.walks.find((walk) => walk.functions.includes(variant)) ?? null;
+
+/**
+ * A function's F1 entry at one jitter: "exact" where a proof or the walk says so (and the
+ * random points agree: a disagreement stops the README); above a walked search's proven
+ * jitter, the walk's rate over flagged cells (marked †); else the random points' rate.
+ */
+function f1Text(variant, r, exactness) {
+  const { rings, provenFrom } = catalogue[variant].block;
+  const walk = walkOf(exactness, variant);
+  const proven = rings > 0 || r.jitter <= provenFrom || (walk !== null && r.jitter <= walk.provenUpTo) || catalogue[variant].role === 'brute force';
+  if (proven) {
+    if (r.f1Wrong > 0) throw new Error(`${variant} at jitter ${r.jitter}: F1 wrong at ${r.f1Wrong} random points, but proven exact`);
+    return 'exact';
+  }
+  if (walk !== null) {
+    const rate = walk.rates.find((w) => w.jitter === r.jitter);
+    return `${rateText(rate.rate)} (${exponent(rate.largestError)})†`;
+  }
+  return `${percent(r.f1Wrong, r.points)} (${exponent(r.f1MaxError)})`;
+}
+
+function accuracyTable(accuracy, exactness) {
   const byVariant = new Map();
   for (const result of accuracy.results) byVariant.set(result.variant, [...(byVariant.get(result.variant) ?? []), result]);
   const header = `| function | ${accuracy.jitters.map((j) => `jitter ${j}`).join(' | ')} |`;
@@ -38,10 +63,25 @@ function accuracyTable(accuracy) {
       lines.push(`| \`${variant}\` | ${results[0].note} |${accuracy.jitters.slice(1).map(() => ' |').join('')}`);
       continue;
     }
-    const cells = results.map(
-      (r) => `${percent(r.f1Wrong, r.points)} (${exponent(r.f1MaxError)}) · ${percent(r.f2Wrong, r.points)} (${exponent(r.f2MaxError)})`,
-    );
+    const cells = results.map((r) => `${f1Text(variant, r, exactness)} · ${percent(r.f2Wrong, r.points)} (${exponent(r.f2MaxError)})`);
     lines.push(`| \`${variant}\` | ${cells.join(' | ')} |`);
+  }
+  return lines.join('\n');
+}
+
+function ringTable(exactness) {
+  const jitters = exactness.rings[0].shares.map((x) => x.jitter);
+  const lines = [`| function | metric | ${jitters.map((j) => `jitter ${j}`).join(' | ')} |`, `|---|---|${jitters.map(() => '---|').join('')}`];
+  for (const row of exactness.rings) lines.push(`| \`${row.name}\` | ${row.metric} | ${row.shares.map((x) => rateText(x.share)).join(' | ')} |`);
+  return lines.join('\n');
+}
+
+function walkTable(exactness) {
+  const lines = ['| search | its F1 is that of | cells walked | cells flagged | F1 proven exact for jitter ≤ | least jitter of a miss found |', '|---|---|---|---|---|---|'];
+  for (const walk of exactness.walks) {
+    const miss = walk.firstMiss ? walk.firstMiss.jitter.toPrecision(3) : 'none up to 1';
+    const proven = walk.provenUpTo === 1 ? '1 (every jitter)' : walk.provenUpTo < 1e-6 ? '0 only' : (Math.floor(walk.provenUpTo * 1000) / 1000).toFixed(3); // rounded down: never more than proven
+    lines.push(`| \`${walk.name}\` | ${walk.functions.map((f) => `\`${f}\``).join(', ')} | ${walk.cells.toLocaleString('en')} | ${walk.flagged.toLocaleString('en')} | ${proven} | ${miss} |`);
   }
   return lines.join('\n');
 }
@@ -60,11 +100,14 @@ function precisionTable(precision) {
 /** The section's text, markers included. */
 export function accuracySection() {
   const accuracy = readResults('accuracy.json');
+  const exactness = readResults('exactness.json');
   const precision = readResults('precision.json');
   const { positive, negative } = precision.mod289;
   return `${ACCURACY_BEGIN}
 **What this adds.** \`cellular2x2Exact\` and \`cellular2x2x2Exact\`: 2×2 and 2×2×2 searches with
-exact F1 up to a stated jitter, same signatures as \`cellular2x2\`. The integer-hash family,
+exact F1, same signatures as \`cellular2x2\`: at their default jitter (7/12, 42/107) the block
+alone is proven exact, and above it they add the ring around the block where F1 could lie
+outside. The integer-hash family,
 WebGL2 only: \`cellular2DInt\`, \`cellular2x2Int\`, \`cellular3DInt\`, \`cellular2x2x2Int\`,
 \`cellular2x2ExactInt\`, \`cellular2x2x2ExactInt\`, each as \`f(ivec2 cell, vec2 fraction[, jitter])\`
 (\`ivec3\`/\`vec3\` in 3D) and as \`f(vec2 P[, jitter])\`. On the CPU: \`cellular2DInt([x, y], jitter)\`
@@ -75,27 +118,78 @@ takes the cells as an \`Int32Array\`.
 Every figure below comes from \`npm run accuracy\` and \`npm run precision\` (JSON in
 \`bench/results/\`); \`npm run readme\` writes this section from them.
 
+**Exact F1, and how each claim is known.** "Exact" here means that no feature point is
+nearer P than the one the search returns (in exact arithmetic on the float32 inputs; ties
+within ${exactness.tie} in squared distance aside), so the GPU's float32 F1 is the brute force's, bit
+for bit. Each function that says so rests on one of three arguments:
+
+1. *The ring where needed, a proof* (\`cellular3DCell\`, \`cellular3DEdge\`, \`cellular3DGrad\`,
+   \`cellularPeriodic2D\`, \`cellularPeriodic3D\`, \`cellular2DInt\`, \`cellular3DInt\`, and the
+   four 2×2 Exact searches above their default jitter). Every feature point lies within
+   r = jitter·3/7 of its anchor on each axis (z: 5/12·jitter, less), and every metric here is
+   at least the distance along any one axis. Outside the 3×3 block around P's cell, a cell is
+   two or more cells from P's along some axis, so its point is at least
+   b = 2 − r − max |Pc| from P, with Pc = fract(P) − 0.5 (outside the 2×2 block picked by P's
+   quadrant: b = 1 − r + min |Pc|). Where the block's F1 ≤ b nothing outside is nearer; elsewhere
+   the function adds the ring of cells around the block (\`glsl/cellular-outside.glsl\`; the
+   bound gives up 1/1024 of a cell, far more than float32 rounding, so the float32 test never
+   skips a ring it needs). One ring is enough: the next is at least b + 1 ≥ 2.07 away, and F1 is
+   never above the distance to the point of P's own cell: at most 13/14·√n Euclidean (1.31 in
+   2D, 1.61 in 3D), 13/14 Chebyshev, 2·13/14 = 1.86 Manhattan in 2D. Manhattan in 3D reaches
+   3·13/14 = 2.79, so \`cellularPeriodic3D\` under it checks once more and adds the shell three
+   away; the next is at least 3.07 away. For the 2×2 blocks the 4×4 around them is enough:
+   there F1 ≤ √Σ(|Pc| + r)², which at the corners of [0, 1/2]ⁿ (where it peaks against the
+   bound) stays below the next ring's 2 − r + min |Pc|. The ring costs nothing where it is not
+   taken; the table under this list says how often it is (\`test/exact-rings.test.js\` checks
+   the GPU against the CPU where it is). The integer hash's offsets are continuous, so for its
+   family this proof is the only route.
+2. *The 2×2 argument* (\`cellular2x2Exact\`, \`cellular2x2x2Exact\` and their integer twins, up to
+   their default jitter). \`cellular2x2Exact\` keeps \`cellular2D\`'s feature points and searches
+   the 2×2 cells whose centres surround P, picked by the quadrant of its cell that P is in. A
+   cell outside that block is beaten by the block cell beside it: at least 1 − 2r farther in
+   squared distance across the block's edge, at most 2r nearer along the other axis. So the
+   block holds F1 whenever r ≤ 1/4, that is jitter ≤ 7/12, and the bound is tight. In 3D the
+   same argument gives rx + ry + rz ≤ 1/2: jitter ≤ 42/107 for \`cellular3D\`'s points. The
+   test (\`test/exact-f1.test.js\`) ranks the points where the argument is tight (on a block
+   face, halfway between anchors; the whole period in 2D, 24³ blocks in 3D) by how near a
+   point outside the block comes, and checks the 1000 nearest at each jitter: the block alone
+   equals the brute force up to the bound, and at jitter 1 it is wrong exactly where an outside
+   point is nearer, while the function, with its ring, is right.
+3. *The period walk, an exhaustive check* (the searches with no ring). The mod-289 hash
+   repeats every 289 cells, so every neighbourhood a search can meet occurs in the 289ⁿ cells
+   of one period. \`bench/period-walk.js\` (float64, written from the layout formulas, not
+   from \`src/cpu\`) visits each. A point moves along a segment as jitter grows; for a point
+   q outside the block and p inside it, |P − p|² − |P − q|² is linear in P and quadratic in
+   jitter, so its largest value over a box of P and an interval of jitter is computed exactly
+   (corners, ends, vertex). Where it is ≤ 0 for some p, q is never nearer than F1 there. A cell
+   is cleared when every outside point is ruled out over the whole cell and every jitter up to
+   1; a flagged cell is split, P and jitter in halves, down to pieces of 2^-${exactness.depth}, and a
+   piece that stays flagged is tested at its centre: a true miss there, or an unresolved piece,
+   ends what is proven. Ring three and beyond never matter (the walk checks this first).
+
+${walkTable(exactness)}
+
+How often the functions of argument 1 take a ring: the share of ${exactness.rings[0].points.toLocaleString('en')} random points in
+[-1000, 1000)ⁿ where the block's F1 exceeds the bound (below the 2×2 searches' default
+jitter they do not check).
+
+${ringTable(exactness)}
+
+So \`cellular2D\` (with \`cellular2DCell\`, \`cellular2DEdge\` and \`cellular2DGrad\`, which search its
+points in its block) and \`cellularSlice2D\` have exact F1 at every jitter, thanks to their
+offsets' 1/7 grid; \`cellular3D\` and \`cellular2x2x2\` are exact up to the jitter shown and miss
+in rare spots above it (as the reference code does: they keep its values); \`cellular2x2\`,
+whose points lean toward one corner of their cell, misses at every jitter above 0.
+
 **Errors against the brute force.** On ${accuracy.points.toLocaleString('en')} uniform random points in
 [${accuracy.range[0]}, ${accuracy.range[1]})ⁿ per function and jitter, each fast function is compared with a
 5×5 (5×5×5) brute-force search over the same feature points. Each cell: the share of
 points whose F1 is off by more than ${accuracy.threshold.toExponential(0)} (largest error in brackets) · the same for F2.
+"exact": proven as above (the random points agree). †: too rare for random points, so from the
+walk: misses at ${exactness.points} random points in each cell the walk flags at that jitter (in 3D, on every
+${exactness.rateStride}th cell of the period), over all cells; the cells not flagged provably have none.
 
-${accuracyTable(accuracy)}
-
-**Exact F1 from a 2×2 search.** \`cellular2x2Exact\` keeps \`cellular2D\`'s feature points
-(within r = jitter·3/7 of each cell's centre) and searches the 2×2 cells whose centres
-surround P, picked by the quadrant of its cell that P is in. A cell outside that block is
-beaten by the block cell beside it: at least 1 − 2r farther in squared distance across the
-block's edge, at most 2r nearer along the other axis. So F1 is exact whenever
-r ≤ 1/4, that is jitter ≤ 7/12, and the bound is tight. In 3D the same argument gives
-rx + ry + rz ≤ 1/2: \`cellular2x2x2Exact\` (\`cellular3D\`'s points) is exact for jitter ≤ 42/107.
-The test (\`test/exact-f1.test.js\`) ranks the points where the argument is tight (on a block
-face, halfway between anchors; the whole period in 2D, 24³ blocks in 3D) by how near a point
-outside the block comes, and checks the 1000 nearest at each jitter: F1 equals the brute force
-up to the bound, and at jitter 1 it is wrong exactly where an outside point is nearer. The reference \`cellular2x2x2\` turns out to be exact to the same
-bound: its points sit symmetrically about each cube's corner, and the 8 corners it searches
-always surround P. The reference \`cellular2x2\` has no such bound: its points lean toward
-one corner of their cell.
+${accuracyTable(accuracy, exactness)}
 
 **Precision limits.** For |P| in [2^k, 2^(k+1)), float32 keeps 23 − k bits of \`fract(P)\`, and the
 permutation hash repeats every 289 cells. The integer-hash family (\`…Int\`, WebGL2 only)

@@ -8,9 +8,10 @@
 // point, one point per unit cell. F1 lies in [0, 1.32): the point of P's own cell is never
 // farther. F2 rarely exceeds 1.4.
 // Cost: 9 feature points; about half the speed of cellular2x2, three times cellular3D.
-// Accuracy: F1 was right at every one of 10^6 random points per jitter (npm run accuracy),
-// but that is a rate, not a proof: no proof or exhaustive check of it is written yet.
-// F2 can, rarely, miss a point two cells away at jitter near 1.
+// Accuracy: F1 is exact at every jitter in [0, 1]: an exhaustive walk over the hash's whole
+// 289 x 289 period finds no P and no jitter at which a point outside the 3x3 block is
+// nearer (bench/period-walk.js; README, Accuracy). F2 can, rarely, miss a point two cells
+// away at jitter near 1.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"

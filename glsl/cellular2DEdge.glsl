@@ -11,8 +11,8 @@
 // 13 sqrt(2) / 14 = 1.31 (the farthest any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws borders of even width.
-// Exact for every P where cellular2D finds the true nearest point (see its Accuracy line):
-// b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
+// Exact at every P and jitter: cellular2D's nearest point is the true one (an exhaustive
+// walk proves it; see its Accuracy line), and b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
 // cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the
 // 5x5 cells around P hold the answer. Otherwise (rare: test/edge.test.js prints how near
 // its points come) the ring 3 cells away is searched too; 4 away (3.07 from P) never

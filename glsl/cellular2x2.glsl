@@ -8,8 +8,9 @@
 // among the 4 cells around P. F1 lies in [0, about 1.2].
 // Cost: 4 feature points; about twice the speed of cellular2D.
 // Accuracy: F1 is mostly right and its errors are small and local; F2 is often wrong and
-// has sharp discontinuities. Lower jitter gives fewer errors. The points move away from
-// the cell centres as jitter falls, so no jitter makes F1 exact.
+// has sharp discontinuities. Lower jitter gives fewer errors. The points lean toward one
+// corner of their cell, so no jitter above 0 makes F1 exact (the period walk finds misses
+// at every jitter; README, Accuracy).
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"

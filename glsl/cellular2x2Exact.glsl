@@ -2,14 +2,16 @@
 // Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
 // bound: webgl-cellular. Written anew here.
 //
-//   vec2 cellular2x2Exact(vec2 P)                 jitter 7/12, the largest with exact F1
+//   vec2 cellular2x2Exact(vec2 P)                 jitter 7/12, the largest the 2x2 block alone holds F1 at
 //   vec2 cellular2x2Exact(vec2 P, float jitter)   jitter in [0, 1]
 //
 // Returns vec2(F1, F2) over the 4 cells whose centres surround P: cellular2D's feature points
 // (within jitter * 3/7 of each cell's centre), searched in the 2x2 block picked by the quadrant
-// of its cell that P lies in. Cost: 4 feature points, as cellular2x2.
-// Accuracy: F1 equals cellular2D's F1 for every jitter <= 7/12; F2 is approximate. Above 7/12
-// F1 can be wrong, rarely. Why: let r = jitter * 3/7 bound each point's offset per axis, and
+// of its cell that P lies in. Cost: 4 feature points, as cellular2x2, and one comparison.
+// Accuracy: F1 is exact at every jitter (it equals cellular2D's); F2 is approximate. Up to
+// 7/12 the block alone holds F1; above, where F1 exceeds the bound of cellular-outside.glsl,
+// the 12 cells around the block are searched too (README, Accuracy: how often). Why the
+// block holds F1 up to 7/12: let r = jitter * 3/7 bound each point's offset per axis, and
 // put the block's centres at 0 and 1 on each axis, so P is in [0, 1]^2. A cell outside the
 // block lies beyond it on some axis, say x <= -1; compare it with the block cell at x = 0 in
 // the row nearest P (|dy| = t <= 1/2). Its squared distance exceeds that block cell's by at

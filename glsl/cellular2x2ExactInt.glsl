@@ -6,9 +6,11 @@
 //   vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
 //   vec2 cellular2x2ExactInt(vec2 P)  and  cellular2x2ExactInt(vec2 P, float jitter)
 //
-// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 equals cellular2DInt's
-// F1 for every jitter <= 7/12: its offsets lie within jitter * 3/7 of each cell's centre,
-// so cellular2x2Exact's argument holds as it stands. F2 is approximate.
+// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 is exact at every
+// jitter (it equals cellular2DInt's): up to 7/12 the block alone holds it, since the offsets
+// lie within jitter * 3/7 of each cell's centre and cellular2x2Exact's argument holds as it
+// stands; above, the 12 cells around the block are searched where F1 exceeds the bound of
+// cellular-outside.glsl. F2 is approximate.
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"

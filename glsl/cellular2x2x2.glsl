@@ -9,7 +9,9 @@
 // Cost: 8 feature points; about three times the speed of cellular3D, near cellular2D.
 // Accuracy: F1 is almost always right, and exact for jitter <= 42/107: the points sit
 // symmetrically about the 8 corners that surround P (the argument is in
-// cellular2x2x2Exact.glsl). F2 is wrong more often, less so at lower jitter.
+// cellular2x2x2Exact.glsl); an exhaustive walk over the hash's period extends that to
+// jitter <= 0.415, and finds a miss at 0.419 (README, Accuracy). F2 is wrong more often,
+// less so at lower jitter.
 // Feature points sit around each cube's lower corner, not its centre.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"

@@ -2,19 +2,21 @@
 // Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
 // bound: webgl-cellular. Written anew here.
 //
-//   vec2 cellular2x2x2Exact(vec3 P)                 jitter 42/107, the largest with exact F1
+//   vec2 cellular2x2x2Exact(vec3 P)                 jitter 42/107, the largest the 2x2x2 block alone holds F1 at
 //   vec2 cellular2x2x2Exact(vec3 P, float jitter)   jitter in [0, 1]
 //
 // Returns vec2(F1, F2) over the 8 cubes whose centres surround P: cellular3D's feature points
 // (offsets within jitter * (3/7, 3/7, 5/12) of each cube's centre), searched in the 2x2x2
 // block picked by the octant of its cube that P lies in. Cost: 8 feature points, as
 // cellular2x2x2.
-// Accuracy: F1 equals cellular3D's F1 for every jitter <= 42/107 (about 0.39); F2 is
-// approximate. Why: let the offsets be bounded by rx, ry, rz per axis and put the block's
+// Accuracy: F1 is exact at every jitter; F2 is approximate. Up to 42/107 (about 0.39) the
+// block alone holds F1; above, where F1 exceeds the bound of cellular-outside.glsl, the 56
+// cubes around the block are searched too (README, Accuracy: how often). Why the block
+// holds F1 up to 42/107: let the offsets be bounded by rx, ry, rz per axis and put the block's
 // centres at 0 and 1 on each axis. A cube outside the block lies beyond it on some axis,
 // say x <= -1; compare it with the block cube at x = 0 nearest P on y and z. Its squared
 // distance exceeds that cube's by at least 1 - 2rx along x and falls short by at most 2ry
-// along y and 2rz along z (as in cellular2x2Exact). So F1 is exact when
+// along y and 2rz along z (as in cellular2x2Exact). So the block holds F1 when
 // rx + ry + rz <= 1/2: jitter * (3/7 + 3/7 + 5/12) <= 1/2, jitter <= 42/107. Tight, as in 2D.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"

@@ -6,9 +6,11 @@
 //   vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter)   f in [0, 1): P = cell + f
 //   vec2 cellular2x2x2ExactInt(vec3 P)  and  cellular2x2x2ExactInt(vec3 P, float jitter)
 //
-// Returns vec2(F1, F2) over the 8 cubes whose centres surround P. F1 equals cellular3DInt's
-// F1 for every jitter <= 42/107: its offsets lie within jitter * (3/7, 3/7, 5/12) of each
-// cube's centre, so cellular2x2x2Exact's argument holds as it stands. F2 is approximate.
+// Returns vec2(F1, F2) over the 8 cubes whose centres surround P. F1 is exact at every
+// jitter (it equals cellular3DInt's): up to 42/107 the block alone holds it, since the
+// offsets lie within jitter * (3/7, 3/7, 5/12) of each cube's centre and
+// cellular2x2x2Exact's argument holds as it stands; above, the 56 cubes around the block
+// are searched where F1 exceeds the bound of cellular-outside.glsl. F2 is approximate.
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"

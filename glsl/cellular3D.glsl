@@ -8,9 +8,12 @@
 // point, one point per unit cube. F1 lies in [0, 1.61): the point of P's own cube is never
 // farther; in practice F1 and F2 both stay below about 1.3.
 // Cost: 27 feature points; the slowest, about a third of cellular2D, a third of cellular2x2x2.
-// Accuracy: F1 is not exact at jitter near 1: in rare spots a point two cubes away is
-// nearer (P = (56.0198, 66.1186, 99.8539), jitter 1: F1 1.10191, true 1.10038), as in the
-// reference code. F2 can, rarely, miss a point two cells away at jitter near 1.
+// Accuracy: F1 is exact for jitter <= 0.839, as an exhaustive walk over the hash's whole
+// 289^3 period proves (bench/period-walk.js; README, Accuracy). Above it, in rare spots, a
+// point two cubes away is nearer (P = (56.0198, 66.1186, 99.8539), jitter 1: F1 1.10191,
+// true 1.10038; the first miss found is at jitter 0.846), as in the reference code, whose
+// values this keeps. cellular3DCell, cellular3DEdge and cellular3DGrad are exact at every
+// jitter. F2 can, rarely, miss a point two cells away at jitter near 1.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"

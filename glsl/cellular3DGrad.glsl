@@ -5,7 +5,10 @@
 //   cellular3DGradResult cellular3DGrad(vec3 P, float jitter)   jitter in [0, 1]
 //
 // Returns a cellular3DGradResult:
-//   F       vec2(F1, F2), equal to cellular3D(P, jitter) bit for bit
+//   F       vec2(F1, F2), F1 exact at every jitter: equal to cellular3D(P, jitter)
+//           bit for bit, except where F1 exceeds the bound of cellular-outside.glsl (rare:
+//           README, Accuracy) and the shell of cubes two away is searched too; there
+//           the nearest point can be one that cellular3D misses
 //   gradF1  the gradient of F1 at P: the unit vector from the nearest point towards P
 //   gradF2  the gradient of F2 at P, likewise from the second-nearest point
 // F is the distance to a fixed point within a cell, so its gradient is (P - point) / F,

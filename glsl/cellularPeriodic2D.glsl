@@ -20,9 +20,9 @@
 // [0, about 1.3]; Manhattan distances are up to sqrt(2) times larger, Chebyshev smaller.
 // Cost: cellular2D plus three permutations (the seed) and the wraps of P's indices
 // (README: measured).
-// Accuracy: Euclidean as cellular2D. Chebyshev F1 is exact: a point two cells away is more
-// than 1 + 1/14 away on one axis, the point of P's own cell at most 13/14 on each.
-// Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Accuracy: F1 is exact under every metric at every jitter: where F1 exceeds the bound of
+// cellular-outside.glsl (under Manhattan about 1 point in 170 at jitter 1, README), the ring
+// of cells two away is searched too. F2 can miss a point two cells away (README: how often).
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.glsl"

@@ -16,8 +16,10 @@
 // Returns vec2(F1, F2) under the metric, from a 3x3x3 cell search. Euclidean F1 lies in
 // [0, about 1.5]; Manhattan distances are up to sqrt(3) times larger, Chebyshev smaller.
 // Cost: cellular3D plus three permutations (the seed) and the wraps of P's indices.
-// Accuracy: Euclidean as cellular3D. Chebyshev F1 is exact (as in cellularPeriodic2D).
-// Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Accuracy: F1 is exact under every metric at every jitter: where F1 exceeds the bound of
+// cellular-outside.glsl (under Manhattan about 1 point in 17 at jitter 1, README), the shell
+// of cubes two away is searched too, and under Manhattan, whose F1 reaches 2.79, the shell
+// three away where F1 still exceeds the bound. F2 can miss a point two cells away.
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.glsl"

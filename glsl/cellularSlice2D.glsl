@@ -15,7 +15,9 @@
 // random points: 1.16 and 1.43).
 // Cost: 9 feature points, cellular2D plus one multiply-add per point; against cellular3D's
 // 27 (README: measured speed).
-// Accuracy: F1 and F2 can miss a point two cells away, rarely (README: how often).
+// Accuracy: F1 is exact at every jitter: an exhaustive walk over the hash's whole period
+// finds no P at which a point outside the 3x3 block is nearer (README, Accuracy). F2 can
+// miss a point two cells away, rarely (README: how often).
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"

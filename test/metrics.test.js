@@ -1,5 +1,6 @@
-// The metrics: how often the 3x3 (3x3x3) search misses the true F1/F2 under each metric,
-// and that CELLULAR_METRIC leaves the plain functions alone.
+// The metrics: the configurable searches' F1 is exact under each metric (the ring where
+// needed), how often their F2 misses the true one, and that CELLULAR_METRIC leaves the
+// plain functions alone.
 import { describe, expect, test } from 'vitest';
 import { createProgramFromSources, metrics } from '../src/index.js';
 import { cellular2D, cellular3D, cellularPeriodic2D, cellularPeriodic3D } from '../src/generated/glsl.js';
@@ -32,8 +33,9 @@ describe.each([2, 3])('%dD search against brute force', (axes) => {
       worstF2 = Math.max(worstF2, f2 - t2);
     }
     const summary = `${axes}D ${metric}, jitter 1: ${COUNT[axes]} points; F1 wrong at ${missF1} (max error ${worstF1.toFixed(4)}), F2 wrong at ${missF2} (max error ${worstF2.toFixed(4)})`;
-    // Chebyshev F1 is exact by construction (see the GLSL header).
-    if (metric === 'chebyshev') expect(missF1, summary).toBe(0);
+    // F1 is exact under every metric: the search adds the ring beyond the block where a point
+    // there could be nearer (README, Accuracy).
+    expect(missF1, summary).toBe(0);
   });
 });
 

@@ -1,8 +1,8 @@
 // Points where a search block misses the nearest feature point at jitter 1, kept for the
 // regression tests (known-misses.test.js on the CPU, exact-rings.test.js on the GPU). The
 // first came from an independent float64 brute force; the cellular3D ones from the period
-// walk's random points in flagged cells (bench/period-walk.js); the others from points near
-// the block's faces, where the block alone first misses.
+// walk's random points in flagged cells (bench/period-walk.js); the others from random
+// points near the block's faces (4 * 10^7 of them for cellular2DInt), where a block first misses.
 
 /** cellular3D's points at jitter 1: [P, F1 of the 3x3x3 block, true F1], as float32. */
 export const MISSES_3D = [
@@ -16,6 +16,8 @@ export const MISSES_3D = [
 /** Integer-hash and 2x2 Exact points at jitter 1, with the F1 of the block alone and the true F1. */
 export const MISSES_BEYOND_BLOCK = [
   ['cellular2DInt', { cell: [-841220263, 293161120], fraction: [0.993475616, 0.112638317] }, 1.1013139, 1.0838423],
+  ['cellular2DInt', { cell: [1600736191, 1226296909], fraction: [0.9949181079864502, 0.9116992354393005] }, 1.1140413, 1.1071682],
+  ['cellular2DInt', { cell: [-16841093, 1786484955], fraction: [0.13793140649795532, 0.9823700189590454] }, 1.1501225, 1.1252383],
   ['cellular2x2Exact', [191.63587951660156, 73.51160430908203], 0.7157934, 0.6523769],
   ['cellular2x2Exact', [35.52305221557617, 221.2254180908203], 0.7883964, 0.6548302],
   ['cellular2x2x2Exact', [226.40533447265625, 265.529541015625, 168.70774841308594], 0.725107, 0.6580731],
