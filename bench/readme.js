@@ -262,8 +262,12 @@ const ROLES = { noise: '', configurable: ' (configurable)', 'brute force': ' (fo
 
 /** The search block in words: 3×3, 2×2 by quadrant, 5×5×5. */
 function blockText({ block, dimension }) {
+  const sides = (side) => Array(dimension).fill(side).join('×');
   const side = block.to - block.from + 1;
-  return `${Array(dimension).fill(side).join('×')}${block.quadrant ? (dimension === 2 ? ' by quadrant' : ' by octant') : ''}`;
+  const picked = block.quadrant ? (dimension === 2 ? ' by quadrant' : ' by octant') : '';
+  if (block.rings === 0) return `${sides(side)}${picked}`;
+  const above = block.provenFrom > 0 ? ` above jitter ${jitterText(block.provenFrom)}` : '';
+  return `${sides(side)}${picked}; ${sides(side + 2)}${block.rings > 1 ? ` (${sides(side + 4)})` : ''} where F1 could lie outside${above}`;
 }
 
 /** A jitter as the shortest fraction that gives it (7/12), or as a decimal (0.8). */

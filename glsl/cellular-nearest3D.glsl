@@ -54,17 +54,12 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter), 1.0, 1.0);
   // Where a point of the shell two cubes away could be nearer than F1 (cellular3D misses it,
   // rarely, at jitter near 1), search that shell too, in the same z, y, x order.
-  if (sqrt(dist.x) > cellularOutsideBlock(Pc, 0.0, jitter)) {
-    for (int k = -2; k <= 2; k++) {
-      for (int j = -2; j <= 2; j++) {
-        for (int i = -2; i <= 2; i++) {
-          vec3 c = vec3(float(i), float(j), float(k));
-          if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2.0) {
-            vec3 d = cellular3DDelta(Pi, Pc, c, jitter);
-            cellularKeepNearest(dist, c1, c2, d.x * d.x + d.y * d.y + d.z * d.z, c);
-          }
-        }
-      }
+  bool ring = sqrt(dist.x) > cellularOutsideBlock(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(125, ring); n++) {
+    vec3 c = cellularBlockCell3D(n, 5) - 2.0;
+    if (ring && max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2.0) {
+      vec3 d = cellular3DDelta(Pi, Pc, c, jitter);
+      cellularKeepNearest(dist, c1, c2, d.x * d.x + d.y * d.y + d.z * d.z, c);
     }
   }
   return dist;

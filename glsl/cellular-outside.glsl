@@ -10,6 +10,30 @@
 #ifndef CELLULAR_OUTSIDE_GLSL
 #define CELLULAR_OUTSIDE_GLSL
 
+// A loop over a ring runs CELLULAR_RING(count, taken) times: not at all where the ring is
+// not taken. With a run-time trip count, a GPU, or a SIMD software renderer that runs both
+// sides of a branch under a mask, skips the loop for a whole group of pixels at the cost of
+// one test. GLSL ES 1.00 allows only constant trip counts: there each pass tests "taken".
+#if __VERSION__ >= 300
+#define CELLULAR_RING(count, taken) ((taken) ? (count) : 0)
+#else
+#define CELLULAR_RING(count, taken) (count)
+#endif
+
+// The offset, 0 to side - 1 per axis, of the n-th cell of a side^2 (side^3) block, in the
+// order of the searches' nested loops and of the CPU reference: x, then y in 2D; z, then y,
+// then x in 3D.
+vec2 cellularBlockCell2D(int n, int side) {
+  int x = n / side;
+  return vec2(float(x), float(n - side * x));
+}
+
+vec3 cellularBlockCell3D(int n, int side) {
+  int row = n / side;
+  int z = row / side;
+  return vec3(float(n - side * row), float(row - side * z), float(z));
+}
+
 // The 3x3 (3x3x3) block around P's cell, grown by "rings" rings: the anchors outside it are
 // at least 2 + rings - |Pc| away on every axis, so on the axis P leans farthest on, that.
 float cellularOutsideBlock(vec2 Pc, float rings, float jitter) {

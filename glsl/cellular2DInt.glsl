@@ -44,12 +44,10 @@ vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter) {
   cellularKeepTwo(lo, hi, right);
   vec2 F = cellularLowestTwo(lo, hi);
   // Rare: a point of the ring two cells away could be nearer than F1.
-  if (sqrt(F.x) > cellularOutsideBlock(f - 0.5, 0.0, jitter)) {
-    for (int i = -2; i <= 2; i++) {
-      for (int j = -2; j <= 2; j++) {
-        if (max(abs(i), abs(j)) == 2) cellularKeepLowest(F, cellular2DIntPoint(cell, f, ivec2(i, j), jitter));
-      }
-    }
+  bool ring = sqrt(F.x) > cellularOutsideBlock(f - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(25, ring); n++) {
+    ivec2 c = ivec2(cellularBlockCell2D(n, 5)) - 2;
+    if (max(abs(c.x), abs(c.y)) == 2) cellularKeepLowest(F, cellular2DIntPoint(cell, f, c, jitter));
   }
   return sqrt(F);
 }

@@ -42,15 +42,12 @@ vec2 cellular2x2Exact(vec2 P, float jitter) {
   vec4 dy = Pf.y - (j + 0.5) + jitter * oy;
   vec2 F = cellularLowestTwo(dx * dx + dy * dy);
   // Above 7/12, where a point of the ring around the block could be nearer than F1, search it.
-  if (jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(Pf - 0.5, 0.0, jitter)) {
-    for (int x = -1; x <= 2; x++) {
-      for (int y = -1; y <= 2; y++) {
-        vec2 c = first + vec2(float(x), float(y));
-        if (x < 0 || x > 1 || y < 0 || y > 1) {
-          vec2 d = cellular2DDelta(Pi, Pf, c, jitter);
-          cellularKeepLowest(F, d.x * d.x + d.y * d.y);
-        }
-      }
+  bool ring = jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(Pf - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(16, ring); n++) {
+    vec2 at = cellularBlockCell2D(n, 4) - 1.0; // -1..2: the block is 0..1
+    if (ring && (min(at.x, at.y) < 0.0 || max(at.x, at.y) > 1.0)) {
+      vec2 d = cellular2DDelta(Pi, Pf, first + at, jitter);
+      cellularKeepLowest(F, d.x * d.x + d.y * d.y);
     }
   }
   return sqrt(F);

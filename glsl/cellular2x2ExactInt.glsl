@@ -34,12 +34,10 @@ vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter) {
   vec4 dy = f.y - (vec4(j) + 0.5) + jitter * oy;
   vec2 F = cellularLowestTwo(dx * dx + dy * dy);
   // Above 7/12, where a point of the ring around the block could be nearer than F1, search it.
-  if (jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(f - 0.5, 0.0, jitter)) {
-    for (int x = -1; x <= 2; x++) {
-      for (int y = -1; y <= 2; y++) {
-        if (x < 0 || x > 1 || y < 0 || y > 1) cellularKeepLowest(F, cellular2DIntPoint(cell, f, first + ivec2(x, y), jitter));
-      }
-    }
+  bool ring = jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(f - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(16, ring); n++) {
+    ivec2 at = ivec2(cellularBlockCell2D(n, 4)) - 1; // -1..2: the block is 0..1
+    if (min(at.x, at.y) < 0 || max(at.x, at.y) > 1) cellularKeepLowest(F, cellular2DIntPoint(cell, f, first + at, jitter));
   }
   return sqrt(F);
 }

@@ -51,17 +51,12 @@ vec2 cellular2x2x2Exact(vec3 P, float jitter) {
   vec4 far = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z + 1.0, jitter);
   vec2 F = cellularLowestTwo(min(near, far), max(near, far));
   // Above 42/107, where a point of the shell around the block could be nearer than F1, search it.
-  if (jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter)) {
-    for (int z = -1; z <= 2; z++) {
-      for (int y = -1; y <= 2; y++) {
-        for (int x = -1; x <= 2; x++) {
-          vec3 c = first + vec3(float(x), float(y), float(z));
-          if (x < 0 || x > 1 || y < 0 || y > 1 || z < 0 || z > 1) {
-            vec3 d = cellular3DDelta(Pi, Pc, c, jitter);
-            cellularKeepLowest(F, d.x * d.x + d.y * d.y + d.z * d.z);
-          }
-        }
-      }
+  bool ring = jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(64, ring); n++) {
+    vec3 at = cellularBlockCell3D(n, 4) - 1.0; // -1..2: the block is 0..1
+    if (ring && (min(min(at.x, at.y), at.z) < 0.0 || max(max(at.x, at.y), at.z) > 1.0)) {
+      vec3 d = cellular3DDelta(Pi, Pc, first + at, jitter);
+      cellularKeepLowest(F, d.x * d.x + d.y * d.y + d.z * d.z);
     }
   }
   return sqrt(F);

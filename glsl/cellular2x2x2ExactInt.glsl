@@ -45,14 +45,10 @@ vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter) {
   vec4 far = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z + 1, jitter);
   vec2 F = cellularLowestTwo(min(near, far), max(near, far));
   // Above 42/107, where a point of the shell around the block could be nearer than F1, search it.
-  if (jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter)) {
-    for (int z = -1; z <= 2; z++) {
-      for (int y = -1; y <= 2; y++) {
-        for (int x = -1; x <= 2; x++) {
-          if (x < 0 || x > 1 || y < 0 || y > 1 || z < 0 || z > 1) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, first + ivec3(x, y, z), jitter));
-        }
-      }
-    }
+  bool ring = jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(64, ring); n++) {
+    ivec3 at = ivec3(cellularBlockCell3D(n, 4)) - 1; // -1..2: the block is 0..1
+    if (min(min(at.x, at.y), at.z) < 0 || max(max(at.x, at.y), at.z) > 1) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, first + at, jitter));
   }
   return sqrt(F);
 }

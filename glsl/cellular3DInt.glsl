@@ -50,14 +50,10 @@ vec2 cellular3DInt(ivec3 cell, vec3 f, float jitter) {
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 1, 1, jitter));
   vec2 F = cellularLowestTwo(lo, hi);
   // Rare: a point of the shell two cubes away could be nearer than F1.
-  if (sqrt(F.x) > cellularOutsideBlock(Pc, 0.0, jitter)) {
-    for (int k = -2; k <= 2; k++) {
-      for (int j = -2; j <= 2; j++) {
-        for (int i = -2; i <= 2; i++) {
-          if (max(max(abs(i), abs(j)), abs(k)) == 2) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, ivec3(i, j, k), jitter));
-        }
-      }
-    }
+  bool ring = sqrt(F.x) > cellularOutsideBlock(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(125, ring); n++) {
+    ivec3 c = ivec3(cellularBlockCell3D(n, 5)) - 2;
+    if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, c, jitter));
   }
   return sqrt(F);
 }

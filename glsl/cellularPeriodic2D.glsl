@@ -68,13 +68,10 @@ vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
   cellularKeepTwo(lo, hi, right);
   vec2 compared = cellularLowestTwo(lo, hi);
   // Rare: a point of the ring two cells away could be nearer than F1 (cellular-outside.glsl).
-  if (cellularMetricDistance(compared).x > cellularOutsideBlock(Pf - 0.5, 0.0, jitter)) {
-    for (int i = -2; i <= 2; i++) {
-      for (int j = -2; j <= 2; j++) {
-        vec2 c = vec2(float(i), float(j));
-        if (max(abs(c.x), abs(c.y)) == 2.0) cellularKeepLowest(compared, cellularPeriodic2DPoint(Pi, Pf, c, period, seed, jitter));
-      }
-    }
+  bool ring = cellularMetricDistance(compared).x > cellularOutsideBlock(Pf - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(25, ring); n++) {
+    vec2 c = cellularBlockCell2D(n, 5) - 2.0;
+    if (ring && max(abs(c.x), abs(c.y)) == 2.0) cellularKeepLowest(compared, cellularPeriodic2DPoint(Pi, Pf, c, period, seed, jitter));
   }
   return cellularMetricDistance(compared);
 }

@@ -79,29 +79,19 @@ vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
   cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, 1.0, 1.0, jitter));
   vec2 compared = cellularLowestTwo(lo, hi);
   // Rare: a point of the shell two cubes away could be nearer than F1 (cellular-outside.glsl).
-  if (cellularMetricDistance(compared).x > cellularOutsideBlock(Pc, 0.0, jitter)) {
-    for (int k = -2; k <= 2; k++) {
-      for (int j = -2; j <= 2; j++) {
-        for (int i = -2; i <= 2; i++) {
-          vec3 c = vec3(float(i), float(j), float(k));
-          if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
-        }
-      }
-    }
-#if CELLULAR_METRIC == CELLULAR_MANHATTAN
-    // Manhattan F1 can reach 3 * 13/14 = 2.79, past the shell three cubes away (2.07).
-    if (compared.x > cellularOutsideBlock(Pc, 1.0, jitter)) {
-      for (int k = -3; k <= 3; k++) {
-        for (int j = -3; j <= 3; j++) {
-          for (int i = -3; i <= 3; i++) {
-            vec3 c = vec3(float(i), float(j), float(k));
-            if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 3.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
-          }
-        }
-      }
-    }
-#endif
+  bool ring = cellularMetricDistance(compared).x > cellularOutsideBlock(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(125, ring); n++) {
+    vec3 c = cellularBlockCell3D(n, 5) - 2.0;
+    if (ring && max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
   }
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN
+  // Manhattan F1 can reach 3 * 13/14 = 2.79, past the shell three cubes away (2.07).
+  bool shell = ring && compared.x > cellularOutsideBlock(Pc, 1.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(343, shell); n++) {
+    vec3 c = cellularBlockCell3D(n, 7) - 3.0;
+    if (shell && max(max(abs(c.x), abs(c.y)), abs(c.z)) == 3.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
+  }
+#endif
   return cellularMetricDistance(compared);
 }
 

@@ -1,0 +1,147 @@
+#!/usr/bin/env node
+// npm run bench:exactness: what exact F1 costs on the GPU. Each function that adds a ring
+// where F1 could lie outside its block is drawn twice: as shipped, and with every ring (its
+// test and its loop) cut out of the source, which is the function as it was before. Each
+// fragment evaluates the function EVALUATIONS times at points far apart and sums them into
+// an RGBA8 target, so the noise, not the pixel write, sets the time (a constant shader's
+// rate is printed beside them). The two forms are timed in interleaved rounds; the report
+// is shipped ÷ ringless, median and interquartile spread, and whether it meets 0.97.
+// Usage: npm run bench:exactness [-- --rounds N --size N]
+import { fileURLToPath } from 'node:url';
+import createGL from 'gl';
+import * as snippets from '../src/generated/glsl.js';
+import { catalogue } from '../src/catalogue.js';
+import { HEADER, vertexSource } from '../src/webgl/sources.js';
+import { createProgramFromSources } from '../src/index.js';
+import { rendererInfo } from './gpu.js';
+import { median, spread } from './stats.js';
+
+export const EVALUATIONS = 16;
+/** The least shipped ÷ ringless ratio the issue allows on the common path. */
+export const TARGET = 0.97;
+
+/** The source with every ring cut: each `if` whose test reads a cellular-outside bound, with its block. */
+export function withoutRings(source) {
+  let out = source;
+  for (let at = out.search(/\n *if \([^\n]*cellularOutside/); at >= 0; at = out.search(/\n *if \([^\n]*cellularOutside/)) {
+    let depth = 0;
+    let end = out.indexOf('{', at);
+    for (; end < out.length; end++) {
+      if (out[end] === '{') depth++;
+      else if (out[end] === '}' && --depth === 0) break;
+    }
+    out = out.slice(0, at) + out.slice(end + 1);
+  }
+  return out;
+}
+
+/** The GLSL call of `name` at P (a vec2 named P), as one float: F1 + F2, as a user reads both (F1 alone would let the compiler drop F2's work). */
+function callOf(name) {
+  const { dimension, returns, role } = catalogue[name];
+  const point = dimension === 2 ? 'P' : 'vec3(P, u_z)';
+  const call = role === 'configurable' ? `${name}(${point}, vec${dimension}(289.0), 0.0, u_jitter)` : `${name}(${point}, u_jitter)`;
+  return returns === 'vec2' ? `dot(${call}, vec2(1.0))` : returns === 'float' ? call : `dot(${call}.F, vec2(1.0))`;
+}
+
+/** A fragment shader that sums EVALUATIONS calls of `name` (or nothing, for the constant) per pixel. */
+function fragmentOf(name, snippet, metric) {
+  const define = metric ? `#define CELLULAR_METRIC CELLULAR_${metric.toUpperCase()}\n` : '';
+  const body = name
+    ? `  for (int k = 0; k < ${EVALUATIONS}; k++) {\n    vec2 P = gl_FragCoord.xy * (1.0 / 32.0) + vec2(float(k) * 37.31, float(k) * 23.17);\n    sum += ${callOf(name)};\n  }\n`
+    : '  sum = gl_FragCoord.x * 1e-3;\n';
+  return `${HEADER}${define}${snippet}\nuniform float u_jitter;\nuniform float u_z;\nout vec4 color;\nvoid main() {\n  float sum = 0.0;\n${body}  color = vec4(fract(sum), 0.0, 0.0, 1.0);\n}\n`;
+}
+
+/** The cases: every function with rings at its default jitter, the 2x2 Exact ones also at 1, the configurable ones under each ring-taking metric. */
+export function cases() {
+  const list = [];
+  for (const [name, { block, defaultJitter, role }] of Object.entries(catalogue)) {
+    if (block.rings === 0) continue;
+    const metrics = role === 'configurable' ? ['euclidean', 'manhattan'] : [null];
+    for (const metric of metrics) {
+      for (const jitter of block.provenFrom > 0 ? [defaultJitter, 1] : [defaultJitter]) list.push({ name, metric, jitter });
+    }
+  }
+  return list;
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const option = (flag, fallback) => {
+    const at = process.argv.indexOf(flag);
+    const value = at > 0 ? Number(process.argv[at + 1]) : fallback;
+    if (!Number.isInteger(value) || value < 1) throw new Error(`${flag} must be a positive integer, got ${process.argv[at + 1]}`);
+    return value;
+  };
+  const rounds = option('--rounds', 9);
+  const size = option('--size', 1024);
+  const gl = createGL(1, 1, { createWebGL2Context: true });
+  if (!gl) throw new Error('no WebGL2 context: run through scripts/with-display.js');
+
+  const texture = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, texture);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, size, size);
+  const framebuffer = gl.createFramebuffer();
+  gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+  gl.viewport(0, 0, size, size);
+  gl.bindVertexArray(gl.createVertexArray());
+  const pixel = new Uint8Array(4);
+
+  const programOf = (fragment, label) => createProgramFromSources(gl, { vertex: vertexSource, fragment, name: label });
+  /** Seconds per draw of `program`, `draws` draws between two 1-pixel reads. */
+  const time = ({ program, jitter, draws }) => {
+    gl.useProgram(program);
+    gl.uniform1f(gl.getUniformLocation(program, 'u_jitter'), jitter);
+    gl.uniform1f(gl.getUniformLocation(program, 'u_z'), 0.5);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    const start = performance.now();
+    for (let n = 0; n < draws; n++) gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    return (performance.now() - start) / 1000 / draws;
+  };
+  const calibrate = (entry) => {
+    time({ ...entry, draws: 1 }); // compiles and warms up
+    return { ...entry, draws: Math.min(200, Math.max(2, Math.ceil(0.25 / time({ ...entry, draws: 1 })))) };
+  };
+
+  const constant = calibrate({ program: programOf(fragmentOf(null, '', null), 'constant'), jitter: 1 });
+  const pairs = cases().map(({ name, metric, jitter }) => {
+    const source = snippets[name];
+    const ringless = withoutRings(source);
+    if (ringless === source) throw new Error(`${name}: no ring found to cut`);
+    return {
+      label: `${name}${metric ? ` ${metric}` : ''}, jitter ${+jitter.toFixed(4)}`,
+      shipped: calibrate({ program: programOf(fragmentOf(name, source, metric), name), jitter }),
+      ringless: calibrate({ program: programOf(fragmentOf(name, ringless, metric), `${name} without rings`), jitter }),
+      ratios: [],
+    };
+  });
+  const constantRates = [];
+  for (let round = 0; round < rounds; round++) {
+    constantRates.push((size * size) / time(constant) / 1e6);
+    for (const pair of pairs) {
+      // Alternate which form goes first, so drift within a round lands on both.
+      let shipped;
+      let ringless;
+      if (round % 2) {
+        ringless = time(pair.ringless);
+        shipped = time(pair.shipped);
+      } else {
+        shipped = time(pair.shipped);
+        ringless = time(pair.ringless);
+      }
+      pair.ratios.push(ringless / shipped); // throughput ratio: shipped's rate over ringless's
+    }
+    console.error(`round ${round + 1}/${rounds}`);
+  }
+  const info = rendererInfo(gl).renderer;
+  console.log(`${info}; ${size}×${size} RGBA8, ${EVALUATIONS} evaluations per pixel, ${rounds} interleaved rounds`);
+  console.log(`constant shader: ${median(constantRates).toFixed(0)} M pixels/s`);
+  console.log('shipped ÷ without rings (throughput; 1 = free), median and interquartile spread:');
+  for (const { label, ratios } of pairs) {
+    const m = median(ratios);
+    console.log(`${label.padEnd(48)} ${m.toFixed(3)}  ±${(spread(ratios) * m).toFixed(3)}  ${m >= TARGET ? 'meets' : 'misses'} ${TARGET}`);
+  }
+  gl.deleteFramebuffer(framebuffer);
+  gl.deleteTexture(texture);
+}
