@@ -20,10 +20,10 @@ export const EVALUATIONS = 16;
 /** The least shipped ÷ ringless ratio the issue allows on the common path. */
 export const TARGET = 0.97;
 
-/** The source with every ring cut: each `if` whose test reads a cellular-outside bound, with its block. */
+/** The source with every ring cut: each loop that CELLULAR_RING bounds, with its body (the bound's test is left, unused). */
 export function withoutRings(source) {
   let out = source;
-  for (let at = out.search(/\n *if \([^\n]*cellularOutside/); at >= 0; at = out.search(/\n *if \([^\n]*cellularOutside/)) {
+  for (let at = out.search(/\n *for \([^\n]*CELLULAR_RING\(/); at >= 0; at = out.search(/\n *for \([^\n]*CELLULAR_RING\(/)) {
     let depth = 0;
     let end = out.indexOf('{', at);
     for (; end < out.length; end++) {

@@ -167,7 +167,7 @@ export function walkPeriod(name, { jitterCap = 1, depth = 7, cells = null, onMis
   if (sample) jitterCap = sample.jitter;
   const jitterFloor = sample ? sample.jitter : 0;
   const layout = prepare(layouts[name]);
-  const { dimension, anchor, offsets, inner, outer, block, lifted } = layout;
+  const { dimension, anchor, offsets, inner, outer, lifted } = layout;
   const hashes = hashesOf(dimension);
   // A lifted layout's points, and P, gain a z coordinate: P's is 0, the points' anchor 0.
   const space = lifted ? [0] : [];
