@@ -3,6 +3,7 @@
 import { afterAll, describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { webgl2 } from './gl.js';
+import { takesRing } from './ring-taken.js';
 import { randomPoints } from './random.js';
 import { compare, disposeSamplers, expectAgreement, pointsAround, sampler } from './gpu-compare.js';
 
@@ -20,9 +21,13 @@ describe.each(cases)('%s', (variant, plain, components) => {
   const point = (n) => points.subarray(n * components, (n + 1) * components);
   const count = points.length / components;
 
-  test(`F equals ${plain} bit for bit on the CPU`, () => {
+  test(`F equals ${plain} bit for bit on the CPU where no ring is taken, the brute force's F1 where one is`, () => {
     for (const jitter of JITTERS) {
-      for (let n = 0; n < count; n++) expect(cpu[variant](point(n), jitter).F).toEqual(cpu[plain](point(n), jitter));
+      for (let n = 0; n < count; n++) {
+        const { F } = cpu[variant](point(n), jitter);
+        if (takesRing(variant, point(n), jitter)) expect(F[0]).toBe(cpu.bruteForce(plain, point(n), jitter)[0]);
+        else expect(F).toEqual(cpu[plain](point(n), jitter));
+      }
     }
   });
 
@@ -76,6 +81,7 @@ describe.each(cases)('%s', (variant, plain, components) => {
       const plainGpu = sampler(gl, plain).sample(near, { jitter });
       let differing = 0;
       for (let n = 0; n < count; n++) {
+        if (takesRing(variant, near.subarray(n * components, (n + 1) * components), jitter)) continue;
         if (gpu[n * floats.length] !== plainGpu[2 * n] || gpu[n * floats.length + 1] !== plainGpu[2 * n + 1]) differing++;
       }
       expect(differing, `${variant} around ${centre}, jitter ${jitter}: F differs from the GPU's ${plain} at ${differing} of ${count} points`).toBe(0);

@@ -6,9 +6,7 @@
 // their bound, random points take the ring often.
 import { afterAll, describe, expect, test } from 'vitest';
 import { catalogue } from '../src/catalogue.js';
-import { familyOf, tiledFamily } from '../src/cpu/families.js';
-import { exactSearch, outsideBound } from '../src/cpu/exact-search.js';
-import { metricCodes } from '../src/cpu/metric.js';
+import { ringFacts } from './ring-taken.js';
 import { webgl2 } from './gl.js';
 import { random } from './random.js';
 import { compare, disposeSamplers, expectAgreement } from './gpu-compare.js';
@@ -20,15 +18,6 @@ const NEAR = 0.02; // how far, in cells, the points around a miss spread
 
 const gl = webgl2();
 afterAll(disposeSamplers);
-
-/** Whether the search of `name` at this cell and fraction takes its first ring, and whether the block alone misses F1 there. */
-function ringFacts(name, metric, cell, fraction, jitter) {
-  const { block, role, dimension } = catalogue[name];
-  const family = role === 'configurable' ? tiledFamily(Array(dimension).fill(289), 0) : familyOf(name);
-  const alone = exactSearch(family, metricCodes[metric], cell, fraction, jitter, { ...block, rings: 0 })[0];
-  const ring = Math.fround(jitter) > Math.fround(block.provenFrom) && alone > outsideBound(block, 0, fraction, Math.fround(jitter));
-  return { ring, missed: alone !== exactSearch(family, metricCodes[metric], cell, fraction, jitter, block)[0] };
-}
 
 /** COUNT points spread NEAR around P (float32), as the sampler takes them, with how many take the ring and how many the block alone misses. */
 function around(name, P) {
@@ -47,7 +36,7 @@ function around(name, P) {
     const cell = split ? split.cell : p.map(Math.floor);
     points.set(split ? fraction : p, n * components);
     if (cells) cells.set(cell, n * components);
-    const facts = ringFacts(name, 'euclidean', cell, fraction, 1);
+    const facts = ringFacts(name, cell, fraction, 1);
     if (facts.ring) rings++;
     if (facts.missed) misses++;
   }
@@ -82,7 +71,7 @@ test.each([
   let rings = 0;
   for (let n = 0; n < COUNT; n++) {
     const p = Array.from(points.subarray(n * components, (n + 1) * components));
-    if (ringFacts(drawn, metric, p.map(Math.floor), p.map((v) => Math.fround(v - Math.floor(v))), 1).ring) rings++;
+    if (ringFacts(drawn, p.map(Math.floor), p.map((v) => Math.fround(v - Math.floor(v))), 1, metric).ring) rings++;
   }
   const label = `${drawn} ${metric}: ${rings} of ${COUNT} points take the ring`;
   if (metric === 'manhattan') expect(rings, label).toBeGreaterThan(0);

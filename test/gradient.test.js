@@ -4,6 +4,7 @@ import { afterAll, describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { f32 } from '../src/cpu/float32.js';
 import { webgl2 } from './gl.js';
+import { takesRing } from './ring-taken.js';
 import { randomPoints } from './random.js';
 import { exactEdge } from './voronoi.js';
 import { compare, disposeSamplers, expectAgreement, pointsAround, sampler } from './gpu-compare.js';
@@ -43,7 +44,8 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
     let worst = 0;
     for (let n = 0; n < count; n++) {
       const { F, gradF1, gradF2 } = cpu[variant](point(n), 1);
-      expect(F).toEqual(cpu[plain](point(n), 1));
+      if (takesRing(variant, point(n), 1)) expect(F[0]).toBe(cpu.bruteForce(plain, point(n), 1)[0]);
+      else expect(F).toEqual(cpu[plain](point(n), 1));
       for (const g of [gradF1, gradF2]) worst = Math.max(worst, Math.abs(Math.hypot(...g) - 1));
     }
     // |P - point| / F = 1 up to the (d + 1) u of F's sums and sqrt, and d divisions.
@@ -94,6 +96,7 @@ describe.each(cases)('%s', (variant, plain, components, count) => {
       const plainGpu = sampler(gl, plain).sample(near, { jitter });
       let differing = 0;
       for (let n = 0; n < count; n++) {
+        if (takesRing(variant, near.subarray(n * components, (n + 1) * components), jitter)) continue;
         if (gpu[n * floats.length] !== plainGpu[2 * n] || gpu[n * floats.length + 1] !== plainGpu[2 * n + 1]) differing++;
       }
       expect(differing, `${variant} around ${centre}, jitter ${jitter}: F differs from the GPU's ${plain} at ${differing} of ${count} points`).toBe(0);
