@@ -36,6 +36,7 @@ const gl = [
   'test/outputs.test.js',
   'test/periodic.test.js',
   'test/renderer.test.js',
+  'test/snippet-forms.test.js',
 ];
 const browser = ['test/playground.test.js', 'test/three-example.test.js'];
 const pkg = ['test/package.test.js', 'test/cli.test.js'];

@@ -1,9 +1,11 @@
 #!/usr/bin/env node
 // Writes the ES modules that git does not keep (npm install, npm test and npm pack run this):
-// src/generated/glsl.js, every snippet of the catalogue; src/generated/program.js, the
-// WebGL2 helpers' program templates; and src/generated/cpu.js, the CPU function of every
-// catalogue entry, made from its descriptor and named after it. With --files it also
-// writes each snippet, self-contained, to dist/glsl/ for the package's "./glsl/*" export.
+// src/generated/glsl.js, every snippet of the catalogue; src/generated/glsl-min.js, the same
+// without comments; src/generated/program.js, the WebGL2 helpers' program templates; and
+// src/generated/cpu.js, the CPU function of every catalogue entry, made from its descriptor
+// and named after it. With --files it also writes the package's GLSL files: dist/glsl/NAME.glsl
+// (self-contained) and NAME.min.glsl (comment-free) for the "./glsl/*" export, and
+// dist/glsl-include/, the glsl/ files as written, for resolvers of `#include "file"`.
 //
 // A file whose name is a GLSL identifier (cellular2D.glsl) is a snippet; the others
 // (cellular-hash.glsl) are helpers pulled in by `#include "name"` lines, each once per
@@ -14,6 +16,8 @@ import { existsSync, readFileSync, readdirSync, writeFileSync, mkdirSync } from 
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { catalogue, snippetNames } from '../src/catalogue.js';
+import { minifyGlsl } from './glsl-minify.js';
+import { snippetDoc } from './snippet-doc.js';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const glslDir = join(root, 'glsl');
@@ -51,8 +55,17 @@ function pieces(file, seen = new Set(), included = false) {
   return out;
 }
 
-/** { name: pieces } for every snippet, checked against the catalogue. */
-function snippetPieces() {
+/**
+ * The forms a snippet ships in: its text as written, or without comments. Each form's
+ * snippets are the join of its pieces, so every form keeps each helper once in a module.
+ */
+export const FORMS = Object.freeze({
+  full: Object.freeze({ text: (source) => source, extension: '.glsl', module: 'glsl.js', what: 'self-contained' }),
+  min: Object.freeze({ text: minifyGlsl, extension: '.min.glsl', module: 'glsl-min.js', what: 'comment-free' }),
+});
+
+/** { name: pieces } for every snippet, checked against the catalogue, each piece's text in `form`. */
+function snippetPieces(form = 'full') {
   const files = readdirSync(glslDir).filter((file) => SNIPPET_FILE.test(file)).sort();
   const names = files.map((file) => file.replace(/\.glsl$/, ''));
   const missing = snippetNames.filter((name) => !names.includes(name));
@@ -60,12 +73,14 @@ function snippetPieces() {
   if (missing.length > 0 || unknown.length > 0) {
     throw new Error(`glsl/ and src/catalogue.js disagree: no file for ${missing.join(', ') || 'none'}; not in the catalogue: ${unknown.join(', ') || 'none'}`);
   }
-  return Object.fromEntries(files.map((file, n) => [names[n], pieces(file)]));
+  const { text } = FORMS[form];
+  const inForm = (parts) => parts.map((part) => ({ ...part, text: text(part.text) })).filter((part) => part.text !== '');
+  return Object.fromEntries(files.map((file, n) => [names[n], inForm(pieces(file))]));
 }
 
-/** The full text of every snippet: what dist/glsl/ and the module's exports hold. */
-export function snippetSources() {
-  return Object.fromEntries(Object.entries(snippetPieces()).map(([name, parts]) => [name, parts.map((p) => p.text).join('\n')]));
+/** The text of every snippet in `form`: what dist/glsl/ and the form's module hold. */
+export function snippetSources(form = 'full') {
+  return Object.fromEntries(Object.entries(snippetPieces(form)).map(([name, parts]) => [name, parts.map((p) => p.text).join('\n')]));
 }
 
 function literal(source) {
@@ -75,9 +90,9 @@ function literal(source) {
 
 const HEADER = '// Generated from glsl/ by scripts/build-glsl.js (npm run build:glsl). Not kept in git: edit glsl/.';
 
-/** The text of src/generated/glsl.js: each file's text once, each snippet a join of them. */
-export function snippetModule() {
-  const all = snippetPieces();
+/** The text of src/generated/glsl.js (or the min form's module): each file's text once, each snippet a join of them. */
+export function snippetModule(form = 'full') {
+  const all = snippetPieces(form);
   const constants = new Map();
   for (const parts of Object.values(all)) for (const { id, text } of parts) if (!constants.has(id)) constants.set(id, [`p${constants.size}`, text]);
   const lines = [HEADER, ''];
@@ -85,7 +100,8 @@ export function snippetModule() {
   lines.push('');
   for (const [name, parts] of Object.entries(all)) {
     const joined = parts.map(({ id }) => '${' + constants.get(id)[0] + '}').join('\n');
-    lines.push(`/** GLSL source of \`${name}\`, self-contained (helpers included, include-guarded). */`);
+    const source = parts.map((p) => p.text).join('\n');
+    lines.push(snippetDoc(name, source, readFileSync(join(glslDir, `${name}.glsl`), 'utf8'), FORMS[form].what));
     lines.push(`export const ${name} = \`${joined}\`;`, '');
   }
   return lines.join('\n');
@@ -128,6 +144,24 @@ export function cpuModule() {
   return lines.join('\n') + '\n';
 }
 
+/**
+ * The `#include` layout: every glsl/ file but the program templates, as written, by file
+ * name. Each includes its helpers by a path relative to itself and is include-guarded, so
+ * a resolver that pastes `#include "file"` in place (lygia's, or a few lines of your own)
+ * gives a shader that compiles, whichever files it pulls in and however often.
+ */
+export function includeLayout() {
+  const files = readdirSync(glslDir).filter((file) => file.endsWith('.glsl')).sort();
+  const layout = Object.fromEntries(files.map((file) => [file, readFileSync(join(glslDir, file), 'utf8')]));
+  for (const [file, text] of Object.entries(layout)) {
+    for (const line of text.split('\n')) {
+      const match = INCLUDE.exec(line);
+      if (match && !Object.hasOwn(layout, match[1])) throw new Error(`glsl/${file} includes "${match[1]}", which is not beside it`);
+    }
+  }
+  return layout;
+}
+
 /** Writes `text` to `path` only on change: tests may be importing the module while `npm pack` runs this. */
 function writeIfChanged(path, text) {
   if (!existsSync(path) || readFileSync(path, 'utf8') !== text) writeFileSync(path, text);
@@ -135,12 +169,17 @@ function writeIfChanged(path, text) {
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   mkdirSync(generatedDir, { recursive: true });
-  writeIfChanged(join(generatedDir, 'glsl.js'), snippetModule());
+  for (const [form, { module }] of Object.entries(FORMS)) writeIfChanged(join(generatedDir, module), snippetModule(form));
   writeIfChanged(join(generatedDir, 'program.js'), programModule());
   writeIfChanged(join(generatedDir, 'cpu.js'), cpuModule());
   if (process.argv.includes('--files')) {
     const out = join(root, 'dist', 'glsl');
     mkdirSync(out, { recursive: true });
-    for (const [name, source] of Object.entries(snippetSources())) writeIfChanged(join(out, `${name}.glsl`), source);
+    for (const [form, { extension }] of Object.entries(FORMS)) {
+      for (const [name, source] of Object.entries(snippetSources(form))) writeIfChanged(join(out, `${name}${extension}`), source);
+    }
+    const includeDir = join(root, 'dist', 'glsl-include');
+    mkdirSync(includeDir, { recursive: true });
+    for (const [file, text] of Object.entries(includeLayout())) writeIfChanged(join(includeDir, file), text);
   }
 }

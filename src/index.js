@@ -64,6 +64,13 @@ export const sampleProgramSources = (variant, options = {}) => webgl.sampleProgr
  */
 export const viewSnippetSource = (view) => webgl.viewSnippetSource(withEverySnippet(view));
 
+/**
+ * The same view as a Shadertoy "Image" shader, mainImage over iResolution and iTime (see webgl-cellular/webgl).
+ * @param {Parameters<typeof webgl.shadertoySource>[0]} view
+ * @returns {string}
+ */
+export const shadertoySource = (view) => webgl.shadertoySource(withEverySnippet(view));
+
 /** @typedef {import('./catalogue.js').CellularFunction} CellularFunction */
 /** @typedef {import('./catalogue.js').CellularFunctionInfo} CellularFunctionInfo */
 /** @typedef {import('./catalogue.js').CellularMetric} CellularMetric */

@@ -5,6 +5,6 @@
 // The root module's helpers are these with every snippet passed.
 export { createCellularRenderer } from './renderer.js';
 export { createCellularSampler } from './sampler.js';
-export { renderProgramSources, sampleProgramSources, viewSnippetSource, snippetsNeeded } from './sources.js';
+export { renderProgramSources, sampleProgramSources, viewSnippetSource, shadertoySource, snippetsNeeded } from './sources.js';
 export { createFloatTarget } from './float-target.js';
 export { createProgramFromSources } from './program.js';

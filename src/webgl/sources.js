@@ -173,16 +173,14 @@ function floatLiteral(x) {
 }
 
 /**
- * A stand-alone GLSL ES 3.00 fragment shader for one view, the view's numbers written in as
- * constants: draw it with a full-screen triangle on a target of the same size in pixels.
- * The configurable counterpart, metric and fractal sum are optional, as in the renderer.
- * @param {{ variant: import('../catalogue.js').CellularFunction, output: import('../results.js').CellularOutput,
+ * @typedef {{ variant: import('../catalogue.js').CellularFunction, output: import('../results.js').CellularOutput,
  *   ramp: import('../ramps.js').CellularRamp, scale: number, offset: [number, number], jitter: number, z: number,
  *   contrast: number, invert: boolean, period?: number[], seed?: number, octaves?: number, lacunarity?: number,
- *   gain?: number } & ProgramFeatures} view
- * @returns {string}
+ *   gain?: number } & ProgramFeatures} ViewSettings
  */
-export function viewSnippetSource(view) {
+
+/** The checked view as GLSL: function, output, colour stage and the view's #defines, without a version line. */
+function viewLines(view) {
   const { variant, output, ramp, scale, offset, jitter, z, contrast, invert } = view;
   checkSnippets(variant, view);
   checkOutput(variant, output);
@@ -206,14 +204,47 @@ export function viewSnippetSource(view) {
     gain: floatLiteral(values.gain),
   };
   return [
-    ...functionLines(variant, view, constants),
+    ...functionLines(variant, view, constants).filter((line) => line !== HEADER),
     ...valueLines(variant, output, view, constants),
     ...colorStage(ramp, [`#define CELLULAR_CONTRAST ${floatLiteral(contrast)}`, `#define CELLULAR_INVERT ${invert}`]),
     `#define CELLULAR_SCALE ${floatLiteral(scale)}`,
     `#define CELLULAR_OFFSET vec2(${floatLiteral(offset[0])}, ${floatLiteral(offset[1])})`,
     `#define CELLULAR_JITTER ${floatLiteral(jitter)}`,
     `#define CELLULAR_Z ${floatLiteral(z)}`,
-    programTemplates['snippet.frag'],
+  ];
+}
+
+/**
+ * A stand-alone GLSL ES 3.00 fragment shader for one view, the view's numbers written in as
+ * constants: draw it with a full-screen triangle on a target of the same size in pixels.
+ * The configurable counterpart, metric and fractal sum are optional, as in the renderer.
+ * @param {ViewSettings} view
+ * @returns {string}
+ */
+export function viewSnippetSource(view) {
+  return [HEADER, ...viewLines(view), programTemplates['snippet.frag']].join('\n');
+}
+
+/**
+ * The same view as a Shadertoy "Image" shader: `mainImage(out vec4 fragColor, in vec2 fragCoord)`,
+ * no version or precision line (Shadertoy adds them). With `width`, the pixel width the view
+ * was drawn at, the image spans the same noise width at any iResolution; without it, `scale`
+ * noise units per pixel. A 3D function moves in z by `speed` units per second of iTime.
+ * Like viewSnippetSource, it reads the keys it knows, so the playground's settings pass as they are.
+ * @param {ViewSettings & { width?: number, speed?: number }} view
+ * @returns {string}
+ */
+export function shadertoySource(view) {
+  if (view === null || typeof view !== 'object') throw new CellularError(`shadertoySource takes a view object, got ${String(view)}`);
+  const { width, speed = 0, ...settings } = view;
+  if (width !== undefined) checkPositive(width, 'width');
+  checkNumber(speed, 'speed');
+  const lines = viewLines(settings);
+  return [
+    ...lines,
+    ...(width === undefined ? [] : [`#define CELLULAR_WIDTH ${floatLiteral(Math.fround(width * settings.scale))}`]),
+    `#define CELLULAR_SPEED ${floatLiteral(speed)}`,
+    programTemplates['shadertoy.frag'],
   ].join('\n');
 }
 
