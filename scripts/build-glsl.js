@@ -93,6 +93,7 @@ const HEADER = '// Generated from glsl/ by scripts/build-glsl.js (npm run build:
 /** The text of src/generated/glsl.js (or the min form's module): each file's text once, each snippet a join of them. */
 export function snippetModule(form = 'full') {
   const all = snippetPieces(form);
+  const written = snippetSources('full');
   const constants = new Map();
   for (const parts of Object.values(all)) for (const { id, text } of parts) if (!constants.has(id)) constants.set(id, [`p${constants.size}`, text]);
   const lines = [HEADER, ''];
@@ -100,8 +101,7 @@ export function snippetModule(form = 'full') {
   lines.push('');
   for (const [name, parts] of Object.entries(all)) {
     const joined = parts.map(({ id }) => '${' + constants.get(id)[0] + '}').join('\n');
-    const source = parts.map((p) => p.text).join('\n');
-    lines.push(snippetDoc(name, source, readFileSync(join(glslDir, `${name}.glsl`), 'utf8'), FORMS[form].what));
+    lines.push(snippetDoc(name, written[name], readFileSync(join(glslDir, `${name}.glsl`), 'utf8'), FORMS[form].what));
     lines.push(`export const ${name} = \`${joined}\`;`, '');
   }
   return lines.join('\n');

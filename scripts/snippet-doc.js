@@ -27,7 +27,7 @@ export function headerLines(fileText) {
 
 /**
  * @param {string} name the snippet's name
- * @param {string} source the snippet, helpers included
+ * @param {string} source the snippet as written, helpers included: where the signatures are read
  * @param {string} fileText its glsl/ file as written
  * @param {string} form what the export holds, e.g. "self-contained" or "comment-free"
  * @returns {string} a JSDoc comment
@@ -44,6 +44,9 @@ export function snippetDoc(name, source, fileText, form) {
     '```',
     '',
     ...headerLines(fileText),
+    '',
+    // Without it TypeScript writes the whole GLSL text into the declarations as a literal type.
+    '@type {string}',
   ];
   // "*/" would end the comment early; GLSL headers have no reason to hold it.
   return ['/**', ...lines.map((line) => ` * ${line.replaceAll('*/', '*\\/')}`.trimEnd()), ' */'].join('\n');

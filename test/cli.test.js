@@ -8,7 +8,8 @@ import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, test } from 'vitest';
 import pngjs from 'pngjs';
 import * as cpu from '../src/cpu/index.js';
-import { catalogue, outputs, results } from '../src/index.js';
+import { catalogue, outputs, ramps, results } from '../src/index.js';
+import { colorBytes } from './color-reference.js';
 
 const COMMAND = fileURLToPath(new URL('../src/cli/main.js', import.meta.url));
 const folder = mkdtempSync(join(tmpdir(), 'webgl-cellular-cli-'));
@@ -52,10 +53,21 @@ const plain = Object.keys(catalogue).find((name) => !catalogue[name].configurabl
 
 const maxDifference = (a, b) => a.reduce((worst, value, n) => Math.max(worst, Math.abs(value - b[n])), 0);
 
-test('--help lists every function and output mapping, and exits 0', () => {
+test('--help lists every function, output mapping and ramp on one screen, and exits 0', () => {
   const { status, stdout } = run(['--help']);
   expect(status).toBe(0);
-  for (const name of [...Object.keys(catalogue), ...Object.keys(outputs)]) expect(stdout).toContain(name);
+  for (const name of [...Object.keys(catalogue), ...Object.keys(outputs), ...Object.keys(ramps)]) expect(stdout).toContain(name);
+  const lines = stdout.trimEnd().split('\n');
+  expect(lines.length, stdout).toBeLessThanOrEqual(50);
+  expect(Math.max(...lines.map((line) => line.length)), stdout).toBeLessThanOrEqual(80);
+});
+
+test('--version prints the package version and nothing else', () => {
+  const { version } = JSON.parse(readFileSync(new URL('../package.json', import.meta.url), 'utf8'));
+  for (const flag of ['--version', '-v']) {
+    const { status, stdout, stderr } = run([flag]);
+    expect([status, stdout, stderr]).toEqual([0, `${version}\n`, '']);
+  }
 });
 
 test("the README's option table names the options --help names", () => {
@@ -69,8 +81,9 @@ describe.each([
   ['cellular3D', 'F2-F1', 16, [3.25, -2.5]],
   ['cellular2x2', 'F1', 8, [-289.5, 17]],
 ])('%s %s, %d-bit', (variant, output, depth, offset) => {
-  const bake = { variant, output, width: 61, height: 37, scale: 1 / 16, offset, z: 0.7, jitter: 0.9, depth };
-  const args = ['-f', variant, '--output', output, '--size', '61x37', '--scale', '1/16', '--offset', offset.join(','), '-z', '0.7', '--jitter', '0.9', '--depth', String(depth)];
+  const is3D = catalogue[variant].dimension === 3;
+  const bake = { variant, output, width: 61, height: 37, scale: 1 / 16, offset, z: is3D ? 0.7 : 0, jitter: 0.9, depth };
+  const args = ['-f', variant, '--output', output, '--size', '61x37', '--scale', '1/16', '--offset', offset.join(','), ...(is3D ? ['-z', '0.7'] : []), '--jitter', '0.9', '--depth', String(depth)];
   const expected = expectedSamples(bake);
 
   test('through headless-gl matches the CPU reference within one step', () => {
@@ -105,7 +118,7 @@ const showcase = [...kinds.values()];
 
 test.each(showcase)('%s through %s: headless-gl and --cpu agree within one step', (variant, output) => {
   // A power-of-two scale and offsets keep every pixel centre exact: both paths see one P.
-  const args = ['-f', variant, '--output', output, '--size', '40x24', '--scale', '1/8', '--offset', '-3,5.5', '-z', '0.25'];
+  const args = ['-f', variant, '--output', output, '--size', '40x24', '--scale', '1/8', '--offset', '-3,5.5', ...(catalogue[variant].dimension === 3 ? ['-z', '0.25'] : [])];
   const here = freshFolder();
   const gl = run([...args, join(here, 'gl.png')]);
   const onCpu = run(['--cpu', ...args, join(here, 'cpu.png')]);
@@ -117,11 +130,58 @@ test.each(showcase)('%s through %s: headless-gl and --cpu agree within one step'
   expect(new Set(a).size).toBeGreaterThan(5);
 });
 
-test('without a display it says why and falls back to the CPU reference', () => {
+/** The PNG's red, green and blue samples, top row first. */
+function readRgb(file) {
+  const png = pngjs.PNG.sync.read(readFileSync(file), { skipRescale: true });
+  expect(png.color).toBe(true);
+  return Array.from({ length: png.width * png.height }, (_, n) => [0, 1, 2].map((c) => png.data[4 * n + c])).flat();
+}
+
+test('--ramp writes an RGB image: headless-gl and --cpu both give the CPU colour stage within one step', () => {
+  const bake = { variant: 'cellular3D', output: 'F2-F1', width: 24, height: 16, scale: 1 / 8, offset: [-1, 2], z: 0.5, jitter: 1 };
+  const args = ['-f', 'cellular3D', '--output', 'F2-F1', '--size', '24x16', '--scale', '1/8', '--offset', '-1,2', '-z', '0.5', '--ramp', 'magma', '--contrast', '1.5', '--invert'];
+  const f32 = Math.fround;
+  const expected = [];
+  for (let row = 0; row < bake.height; row++) {
+    const y = f32(f32((bake.height - 1 - row + 0.5) * f32(bake.scale)) + bake.offset[1]);
+    for (let i = 0; i < bake.width; i++) {
+      const x = f32(f32((i + 0.5) * f32(bake.scale)) + bake.offset[0]);
+      expected.push(...colorBytes(cpu.outputValue(bake.output, cpu.cellular3D([x, y, bake.z], bake.jitter)), { ramp: 'magma', contrast: 1.5, invert: true }));
+    }
+  }
+  const here = freshFolder();
+  for (const [name, extra] of [['gl.png', []], ['cpu.png', ['--cpu']]]) {
+    const { status, stderr } = run([...extra, ...args, join(here, name)]);
+    expect(status, stderr).toBe(0);
+    expect(stderr).toContain(extra.length ? 'with the CPU reference' : 'with headless-gl');
+    expect(maxDifference(readRgb(join(here, name)), expected), name).toBeLessThanOrEqual(1);
+  }
+  expect(new Set(expected).size).toBeGreaterThan(50);
+});
+
+test.each([
+  [['-f', 'cellular2D', '--fractal', 'ridged', '--octaves', '5', '--gain', '0.6', '--metric', 'chebyshev', '--period', '4', '--seed', '3']],
+  [['-f', 'cellularPeriodic3D', '--seed', '2', '--metric', 'manhattan', '-z', '0.5', '--output', 'F2-F1']],
+  [['-f', 'cellular3DEdge', '--output', 'value', '--fractal', 'fbm', '--lacunarity', '2.5']],
+])('%j: headless-gl and --cpu agree within one step', (extra) => {
+  const args = ['--size', '32x24', '--scale', '1/8', '--offset', '-3,5', ...extra];
+  const here = freshFolder();
+  const gl = run([...args, join(here, 'gl.png')]);
+  const onCpu = run(['--cpu', ...args, join(here, 'cpu.png')]);
+  expect(gl.status, gl.stderr).toBe(0);
+  expect(onCpu.status, onCpu.stderr).toBe(0);
+  expect(gl.stderr).toContain('with headless-gl');
+  const [a, b] = [readPng(join(here, 'gl.png')).samples, readPng(join(here, 'cpu.png')).samples];
+  expect(maxDifference(a, b)).toBeLessThanOrEqual(1);
+  expect(new Set(a).size).toBeGreaterThan(5);
+});
+
+test('without a display it says that gl is installed but has no display, and falls back to the CPU reference', () => {
   const file = join(freshFolder(), 'fallback.png');
   const { status, stderr } = run(['--size', '8', file], withoutDisplay());
   expect(status, stderr).toBe(0);
-  expect(stderr).toMatch(/no X display.*using the CPU reference/);
+  expect(stderr).toMatch(/headless-gl is installed, but there is no X display to draw on .*; using the CPU reference/);
+  expect(stderr).not.toMatch(/not installed/);
   expect(readPng(file).samples).toEqual(expectedSamples({ variant: 'cellular2D', output: 'F1', width: 8, height: 8, scale: 1 / 64, offset: [0, 0], z: 0, jitter: 1, depth: 8 }));
 });
 
@@ -131,7 +191,19 @@ test('a large image reports progress on stderr, and --quiet silences it', () => 
   expect(loud.stderr.match(/\d+% \(\d+ of 1000 rows\)/g).length).toBeGreaterThanOrEqual(3);
   const quiet = run(['-q', '-f', 'cellular2x2', '--size', '1100x1000', join(freshFolder(), 'large.png')]);
   expect(quiet.status).toBe(0);
-  expect(quiet.stderr).not.toMatch(/%/);
+  expect(quiet.stderr).toBe('');
+});
+
+test('--quiet is silent on success on both paths, the fallback notice included, but still reports an error', () => {
+  for (const [args, env] of [[['--cpu'], process.env], [[], process.env], [[], withoutDisplay()]]) {
+    const here = freshFolder();
+    const { status, stdout, stderr } = run(['-q', ...args, '--size', '16', join(here, 'quiet.png')], env);
+    expect([status, stdout, stderr], args.join(' ')).toEqual([0, '', '']);
+    expect(readdirSync(here)).toEqual(['quiet.png']);
+  }
+  const failed = run(['-q', '--size', '0', join(freshFolder(), 'x.png')]);
+  expect(failed.status).toBe(2);
+  expect(failed.stderr).toMatch(/--size must be/);
 });
 
 describe('bad arguments exit with code 2, a clear message, and no file', () => {
@@ -149,7 +221,26 @@ describe('bad arguments exit with code 2, a clear message, and no file', () => {
     [['--depth', '12'], /--depth must be 8 or 16, got "12"/],
     [['-f', plain, '--seed', '7'], new RegExp(`${plain} takes no --seed`)],
     [['-f', plain, '--period', '4'], new RegExp(`${plain} takes no --period`)],
-    [['--frobnicate'], /Unknown option '--frobnicate'/],
+    [['--frobnicate'], /^webgl-cellular: unknown option --frobnicate\n/],
+    [['--sclae', '1/8'], /unknown option --sclae; did you mean --scale\?/],
+    [['-x'], /unknown option -x\n/],
+    [['--size', '--cpu'], /--size needs a value: N or WxH/],
+    [['--cpu=yes'], /--cpu is a switch and takes no value, got "yes"/],
+    [['-f', 'cellular2D', '-z', '1'], /-z is the z coordinate of a 3D function, and cellular2D is 2D; the 3D functions: cellular3D, /],
+    [['-f', 'cellular3D', '-z', '1e9'], /-z 1000000000: beyond 8388608 \(2\^23\) float32 keeps no fraction of z/],
+    [['--offset', '1e30,0'], /--offset 1e\+30,0 puts this image at \|P\| up to 1e\+30: beyond 8388608 \(2\^23\) float32 keeps no fraction.*within ±262144 /],
+    [['--offset', '0,300000'], /float32, which the GPU and the CPU reference compute in, steps by 2\^-5 there, coarser than a pixel \(--scale 0.015625\).*within ±262144 /],
+    [['--scale', '1/1024', '--offset', '20000,0'], /within ±16384 /],
+    [['-f', plain, '--metric', 'manhattan'], new RegExp(`${plain} takes no --metric`)],
+    [['--metric', 'hamming'], /unknown --metric "hamming"; use one of euclidean, manhattan, chebyshev/],
+    [['--octaves', '3'], /--octaves belongs to a fractal sum; add --fractal fbm or ridged/],
+    [['--fractal', 'turbulence'], /unknown --fractal "turbulence"; use one of fbm, ridged/],
+    [['--fractal', 'fbm', '--octaves', '13'], /--octaves must be an integer in \[1, 12\], got "13"/],
+    [['--fractal', 'fbm', '--gain', '0'], /--gain must be greater than 0, got "0"/],
+    [['--contrast', '2'], /--contrast shapes a colour ramp; add --ramp grey, /],
+    [['--ramp', 'rainbow'], /unknown --ramp "rainbow"; use one of grey, viridis, /],
+    [['--ramp', 'magma', '--range', '0,2'], /--range maps values to grey; with --ramp/],
+    [['--ramp', 'magma', '--contrast', '-1'], /--contrast must be at least 0, got "-1"/],
   ])('%j', (args, message) => {
     const here = freshFolder();
     const { status, stderr } = run([...args, join(here, 'out.png')]);

@@ -1,61 +1,46 @@
-// The bake command's options: parsing, checking, and the help text that lists them.
-// Every mistake becomes a UsageError, which the command reports with exit code 2.
+// The bake command's options: parsing, and every check of a value against the others and
+// against the function it is for. Every mistake becomes a UsageError, which the command
+// reports with exit code 2 and a message that says what is allowed.
 import { existsSync, statSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import { catalogue } from '../catalogue.js';
+import { catalogue, fractals, metrics } from '../catalogue.js';
 import { outputs, results } from '../results.js';
-import { limits } from '../limits.js';
+import { defaults, limits } from '../limits.js';
+import { ramps } from '../ramps.js';
+import { checkPrecision, checkZ } from './precision.js';
+import { UsageError } from './usage-error.js';
 
-export class UsageError extends Error {}
+export { UsageError };
 
-const MAX_SIDE = 16384;
+export const MAX_SIDE = 16384;
 
-const OPTIONS = {
-  function: { type: 'string', short: 'f', default: 'cellular2D' },
-  output: { type: 'string', default: 'F1' },
-  size: { type: 'string', short: 's', default: '512' },
-  scale: { type: 'string', default: '1/64' },
-  offset: { type: 'string', default: '0,0' },
-  jitter: { type: 'string' },
-  z: { type: 'string', short: 'z', default: '0' },
-  seed: { type: 'string' },
-  period: { type: 'string' },
-  range: { type: 'string', default: '0,1' },
-  depth: { type: 'string', default: '8' },
-  cpu: { type: 'boolean', default: false },
-  quiet: { type: 'boolean', short: 'q', default: false },
-  help: { type: 'boolean', short: 'h', default: false },
+/** Every option; `hint` is what a missing value should have been. */
+export const OPTIONS = {
+  function: { type: 'string', short: 'f', hint: 'a function name' },
+  output: { type: 'string', hint: 'an output mapping' },
+  size: { type: 'string', short: 's', hint: 'N or WxH' },
+  scale: { type: 'string', hint: 'a number or a fraction such as 1/64' },
+  offset: { type: 'string', hint: 'X,Y' },
+  jitter: { type: 'string', hint: 'a number in [0, 1]' },
+  z: { type: 'string', short: 'z', hint: 'a number' },
+  range: { type: 'string', hint: 'MIN,MAX' },
+  depth: { type: 'string', hint: '8 or 16' },
+  ramp: { type: 'string', hint: 'a colour ramp' },
+  contrast: { type: 'string', hint: 'a number, at least 0' },
+  invert: { type: 'boolean' },
+  metric: { type: 'string', hint: 'a metric' },
+  seed: { type: 'string', hint: 'an integer' },
+  period: { type: 'string', hint: 'N or one integer per axis' },
+  fractal: { type: 'string', hint: 'fbm or ridged' },
+  octaves: { type: 'string', hint: 'an integer' },
+  lacunarity: { type: 'string', hint: 'a number above 0' },
+  gain: { type: 'string', hint: 'a number above 0' },
+  cpu: { type: 'boolean' },
+  quiet: { type: 'boolean', short: 'q' },
+  version: { type: 'boolean', short: 'v' },
+  help: { type: 'boolean', short: 'h' },
 };
-
-export function helpText() {
-  const list = (table) => Object.keys(table).join(', ');
-  return `Usage: webgl-cellular [options] FILE.png
-
-Writes a greyscale PNG of cellular (Worley) noise. Renders through headless-gl (the
-optional npm package "gl", on an X display such as xvfb-run's) when it can, else with the
-CPU reference, which gives the same values; stderr says which was used.
-
-Options:
-  -f, --function NAME   ${list(catalogue)} (default cellular2D)
-      --output NAME     what each pixel shows: ${list(outputs)} (default F1)
-  -s, --size N | WxH    image size in pixels, up to ${MAX_SIDE} a side (default 512)
-      --scale S         noise units per pixel, a number or a fraction (default 1/64)
-      --offset X,Y      noise coordinate of the lower-left corner (default 0,0)
-      --jitter J        feature point jitter in [0, 1] (default: the function's own)
-  -z, --z Z             z coordinate of the 3D functions (default 0)
-      --seed N          which independent pattern, an integer in [${limits.seed.min}, ${limits.seed.max}]
-      --period N[,N,N]  tile every N cells, integers in [${limits.period.min}, ${limits.period.max}], one or one per axis
-                        (--seed and --period: for functions with a configurable form)
-      --range MIN,MAX   values shown from black to white, clamped (default 0,1)
-      --depth 8|16      bits per pixel (default 8)
-      --cpu             use the CPU reference even when headless-gl works
-  -q, --quiet           no progress on stderr
-  -h, --help            this text
-
-Example: webgl-cellular --function cellular3D --output F2-F1 --size 1024 cells.png
-`;
-}
 
 /** A finite number from text such as "0.25", "-3" or "1/64". */
 function number(text, flag) {
@@ -75,6 +60,12 @@ function list(text, flag, counts, read = number) {
 function integer(text, flag, { min, max }) {
   const value = number(text, flag);
   if (!Number.isInteger(value) || value < min || value > max) throw new UsageError(`--${flag} must be an integer in [${min}, ${max}], got "${text}"`);
+  return value;
+}
+
+function positive(text, flag) {
+  const value = number(text, flag);
+  if (!(value > 0)) throw new UsageError(`--${flag} must be greater than 0, got "${text}"`);
   return value;
 }
 
@@ -100,12 +91,11 @@ function outputMapping(text, variant) {
   return text;
 }
 
-/**
- * Seed and period belong to the configurable functions and to those whose catalogue entry
- * names a `configurable` counterpart (cellular2D has cellularPeriodic2D); the bake then draws that one.
- */
+/** Whether a function draws with a seed, a period and a metric: a configurable one, or one that has a configurable form. */
+const tiles = (name) => catalogue[name].configurable !== null || catalogue[name].role === 'configurable';
+
+/** Refuses a tiling option on a function that has no configurable form. */
 function requireConfigurable(variant, flag) {
-  const tiles = (name) => catalogue[name].configurable !== null || catalogue[name].role === 'configurable';
   if (tiles(variant)) return;
   const takers = Object.keys(catalogue).filter(tiles);
   throw new UsageError(`${variant} takes no --${flag}; ${takers.length ? `functions that do: ${takers.join(', ')}` : 'no function in this version does'}`);
@@ -113,24 +103,59 @@ function requireConfigurable(variant, flag) {
 
 /** A period per axis from "N" (every axis) or one number per axis. */
 function period(text, variant) {
-  requireConfigurable(variant, 'period');
   const axes = catalogue[variant].dimension;
   const values = list(text, 'period', [1, axes], (part) => integer(part, 'period', limits.period));
   return values.length === 1 ? Array(axes).fill(values[0]) : values;
 }
 
-function seed(text, variant) {
-  requireConfigurable(variant, 'seed');
-  return integer(text, 'seed', limits.seed);
+/** { seed, period, metric } as given (each may be absent), or null when none is: the plain function is drawn. */
+function configurableSettings(values, variant) {
+  const given = ['seed', 'period', 'metric'].filter((flag) => values[flag] !== undefined);
+  if (given.length === 0) return null;
+  given.forEach((flag) => requireConfigurable(variant, flag));
+  return {
+    ...(values.seed === undefined ? {} : { seed: integer(values.seed, 'seed', limits.seed) }),
+    ...(values.period === undefined ? {} : { period: period(values.period, variant) }),
+    ...(values.metric === undefined ? {} : { metric: choice(values.metric, metrics, 'metric') }),
+  };
 }
 
-/** { seed, period } as given (either may be absent), or null when neither is. */
-function configurableSettings(values, variant) {
-  if (values.seed === undefined && values.period === undefined) return null;
+/** { type, octaves, lacunarity, gain } of a fractal sum, or null without --fractal. */
+function fractalSettings(values) {
+  const given = ['octaves', 'lacunarity', 'gain'].filter((flag) => values[flag] !== undefined);
+  if (values.fractal === undefined) {
+    if (given.length) throw new UsageError(`--${given[0]} belongs to a fractal sum; add --fractal ${Object.keys(fractals).join(' or ')}`);
+    return null;
+  }
   return {
-    ...(values.seed === undefined ? {} : { seed: seed(values.seed, variant) }),
-    ...(values.period === undefined ? {} : { period: period(values.period, variant) }),
+    type: choice(values.fractal, fractals, 'fractal'),
+    octaves: values.octaves === undefined ? defaults.octaves : integer(values.octaves, 'octaves', limits.octaves),
+    lacunarity: values.lacunarity === undefined ? defaults.lacunarity : positive(values.lacunarity, 'lacunarity'),
+    gain: values.gain === undefined ? defaults.gain : positive(values.gain, 'gain'),
   };
+}
+
+/** { ramp, contrast, invert } of a colour image, or { ramp: null } for grey. */
+function colorSettings(values) {
+  if (values.ramp === undefined) {
+    const given = ['contrast', 'invert'].find((flag) => values[flag] !== undefined);
+    if (given) throw new UsageError(`--${given} shapes a colour ramp; add --ramp ${Object.keys(ramps).join(', ')}`);
+    return { ramp: null };
+  }
+  if (values.range !== undefined) throw new UsageError('--range maps values to grey; with --ramp, set the mapping with --contrast and --invert');
+  const contrast = values.contrast === undefined ? 1 : number(values.contrast, 'contrast');
+  if (!(contrast >= 0)) throw new UsageError(`--contrast must be at least 0, got "${values.contrast}"`);
+  return { ramp: choice(values.ramp, ramps, 'ramp'), contrast, invert: values.invert ?? false };
+}
+
+/** The z of a 3D function; refused for a 2D one, which has no z. */
+function zCoordinate(text, variant) {
+  if (text === undefined) return 0;
+  if (catalogue[variant].dimension === 2) {
+    const takers = Object.keys(catalogue).filter((name) => catalogue[name].dimension === 3);
+    throw new UsageError(`-z is the z coordinate of a 3D function, and ${variant} is 2D; the 3D functions: ${takers.join(', ')}`);
+  }
+  return checkZ(number(text, 'z'));
 }
 
 function outputFile(positionals) {
@@ -156,43 +181,79 @@ function attachNegativeValues(argv) {
   return joined;
 }
 
+/** The option names closest to a mistyped one (at most two edits away). */
+function closeNames(typed) {
+  const distance = (a, b) => {
+    let row = Array.from({ length: b.length + 1 }, (_, j) => j);
+    for (let i = 1; i <= a.length; i++) {
+      const next = [i];
+      for (let j = 1; j <= b.length; j++) next[j] = Math.min(row[j] + 1, next[j - 1] + 1, row[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+      row = next;
+    }
+    return row[b.length];
+  };
+  return Object.keys(OPTIONS).filter((name) => distance(typed, name) <= 2 || name.startsWith(typed));
+}
+
+/** Refuses an unknown option, a value missing or given to a switch, before parseArgs words it. */
+function checkTokens(args) {
+  const { tokens } = parseArgs({ args, options: OPTIONS, strict: false, allowPositionals: true, tokens: true });
+  for (const token of tokens) {
+    if (token.kind !== 'option') continue;
+    const option = OPTIONS[token.name];
+    if (!option) {
+      const close = token.rawName.startsWith('--') ? closeNames(token.name) : [];
+      throw new UsageError(`unknown option ${token.rawName}${close.length ? `; did you mean ${close.map((name) => `--${name}`).join(' or ')}?` : ''}`);
+    }
+    if (option.type === 'boolean' && token.value !== undefined) throw new UsageError(`${token.rawName} is a switch and takes no value, got "${token.value}"`);
+    if (option.type === 'string' && (token.value === undefined || (!token.inlineValue && token.value.startsWith('-')))) {
+      throw new UsageError(`${token.rawName} needs a value: ${option.hint}`);
+    }
+  }
+}
+
 /**
- * The checked options of one bake, or { help: true }.
+ * The checked options of one bake, or { help: true } or { version: true }.
  * @param {string[]} argv the arguments after the command's name
  */
 export function parseArguments(argv) {
-  let parsed;
-  try {
-    parsed = parseArgs({ args: attachNegativeValues(argv), options: OPTIONS, allowPositionals: true, strict: true });
-  } catch (error) {
-    throw new UsageError(error.message);
-  }
-  const { values, positionals } = parsed;
+  const args = attachNegativeValues(argv);
+  checkTokens(args);
+  const { values, positionals } = parseArgs({ args, options: OPTIONS, allowPositionals: true, strict: true });
   if (values.help) return { help: true };
+  if (values.version) return { version: true };
 
-  const variant = choice(values.function, catalogue, 'function');
-  const [low, high] = list(values.range, 'range', [2]);
+  const variant = choice(values.function ?? 'cellular2D', catalogue, 'function');
+  const [low, high] = list(values.range ?? '0,1', 'range', [2]);
   if (!(low < high)) throw new UsageError(`--range needs MIN < MAX, got "${values.range}"`);
-  const scale = number(values.scale, 'scale');
+  const scale = number(values.scale ?? '1/64', 'scale');
   if (!(scale > 0)) throw new UsageError(`--scale must be positive, got "${values.scale}"`);
   const jitter = values.jitter === undefined ? catalogue[variant].defaultJitter : number(values.jitter, 'jitter');
   if (!(jitter >= limits.jitter.min && jitter <= limits.jitter.max)) throw new UsageError(`--jitter must be in [${limits.jitter.min}, ${limits.jitter.max}], got "${values.jitter}"`);
-  if (values.depth !== '8' && values.depth !== '16') throw new UsageError(`--depth must be 8 or 16, got "${values.depth}"`);
+  const depth = values.depth ?? '8';
+  if (depth !== '8' && depth !== '16') throw new UsageError(`--depth must be 8 or 16, got "${depth}"`);
+  const { width, height } = size(values.size ?? '512');
+  const offset = list(values.offset ?? '0,0', 'offset', [2]);
+  checkPrecision({ width, height, scale, offset });
 
   return {
     help: false,
+    version: false,
     file: outputFile(positionals),
     variant,
-    output: outputMapping(values.output, variant),
-    ...size(values.size),
+    output: outputMapping(values.output ?? 'F1', variant),
+    width,
+    height,
     scale,
-    offset: list(values.offset, 'offset', [2]),
+    offset,
     jitter,
-    z: number(values.z, 'z'),
+    z: zCoordinate(values.z, variant),
     configurable: configurableSettings(values, variant),
+    fractal: fractalSettings(values),
+    ...colorSettings(values),
     range: [low, high],
-    depth: Number(values.depth),
-    cpu: values.cpu,
-    quiet: values.quiet,
+    depth: Number(depth),
+    cpu: values.cpu ?? false,
+    quiet: values.quiet ?? false,
   };
 }

@@ -20,15 +20,19 @@ export function strips({ width, height, scale, offset }) {
   return list;
 }
 
+/** Values per pixel: one, or red, green and blue through a colour ramp. */
+export const channelsOf = ({ ramp }) => (ramp ? 3 : 1);
+
 /**
- * All values of the image, top row first (as PNG stores them).
- * @param {{ width: number, height: number, scale: number, offset: number[], quiet: boolean }} options
+ * All values of the image, top row first (as PNG stores them), `channelsOf(options)` a pixel.
+ * @param {{ width: number, height: number, scale: number, offset: number[], quiet: boolean, ramp: string | null }} options
  * @param {{ renderStrip: (strip: { rows: number, offset: number[] }) => Float32Array }} backend
  *   returns a strip's values, bottom row first
  * @param {(text: string) => void} log
  */
 export async function bake(options, backend, log) {
-  const { width, height } = options;
+  const { height } = options;
+  const width = options.width * channelsOf(options);
   const image = new Float32Array(width * height);
   const showProgress = !options.quiet && width * height > PROGRESS_PIXELS;
   let shown = 0;

@@ -4,20 +4,22 @@ import { createCellularRenderer, createFloatTarget, catalogue } from '../index.j
 import { strips } from './bake.js';
 
 /**
- * A WebGL2 context from headless-gl, or the reason there is none.
+ * A WebGL2 context from headless-gl, or the reason there is none: the package missing, no
+ * display to draw on, or a context that cannot draw into float textures.
  * @returns {Promise<{ gl: WebGL2RenderingContext } | { reason: string }>}
  */
 export async function openHeadlessGL() {
-  // Without a display ANGLE would only print errors before failing.
-  if (process.platform === 'linux' && !process.env.DISPLAY) return { reason: 'no X display for headless-gl (DISPLAY is unset; try xvfb-run)' };
   let createGL;
   try {
     ({ default: createGL } = await import('gl'));
-  } catch {
-    return { reason: 'headless-gl (the npm package "gl") is not installed' };
+  } catch (error) {
+    if (error?.code === 'ERR_MODULE_NOT_FOUND') return { reason: 'headless-gl (the npm package "gl") is not installed; `npm install gl` draws on the GPU' };
+    return { reason: `headless-gl (the npm package "gl") is installed but does not load (${error?.message ?? error})` };
   }
+  // Without a display ANGLE would only print errors before failing.
+  if (process.platform === 'linux' && !process.env.DISPLAY) return { reason: 'headless-gl is installed, but there is no X display to draw on (DISPLAY is unset; try xvfb-run)' };
   const gl = createGL(1, 1, { createWebGL2Context: true });
-  if (!gl) return { reason: 'headless-gl made no WebGL2 context (no X display? try xvfb-run)' };
+  if (!gl) return { reason: `headless-gl made no WebGL2 context on display ${process.env.DISPLAY ?? '(default)'} (is Mesa installed? on Debian: apt-get install libgl1-mesa-dri)` };
   if (!gl.getExtension('EXT_color_buffer_float')) {
     gl.getExtension('STACKGL_destroy_context')?.destroy();
     return { reason: 'headless-gl cannot render to float textures here' };
@@ -27,20 +29,34 @@ export async function openHeadlessGL() {
 
 /**
  * @param {WebGL2RenderingContext} gl
- * @param {{ variant: import('../catalogue.js').CellularFunction, output: import('../results.js').CellularOutput, width: number, height: number, scale: number, offset: number[], jitter: number, z: number, configurable: object | null }} options
- *   configurable: the seed and period of the function's configurable form, or null for the plain one
+ * @param {{ variant: import('../catalogue.js').CellularFunction, output: import('../results.js').CellularOutput, width: number, height: number,
+ *   scale: number, offset: number[], jitter: number, z: number, configurable: { seed?: number, period?: number[], metric?: import('../catalogue.js').CellularMetric } | null,
+ *   fractal: { type: import('../catalogue.js').CellularFractal, octaves: number, lacunarity: number, gain: number } | null,
+ *   ramp: import('../ramps.js').CellularRamp | null, contrast?: number, invert?: boolean }} options
+ *   configurable: the seed, period and metric of the function's configurable form, or null for the plain one
  */
 export function createGLBackend(gl, options) {
-  const { variant, output, width, scale, jitter, z, configurable } = options;
-  const renderer = createCellularRenderer(gl, { variant, output, configurable: configurable !== null && catalogue[variant].configurable !== null });
+  const { variant, output, width, scale, jitter, z, configurable, fractal, ramp, contrast, invert } = options;
+  const { metric, ...tiling } = configurable ?? {};
+  const renderer = createCellularRenderer(gl, {
+    variant,
+    output,
+    ramp,
+    configurable: configurable !== null && catalogue[variant].configurable !== null,
+    ...(metric ? { metric } : {}),
+    ...(fractal ? { fractal: fractal.type } : {}),
+  });
+  const { type, ...octaves } = fractal ?? {};
+  const params = { scale, jitter, z, ...tiling, ...(type ? octaves : {}), ...(ramp ? { contrast, invert } : {}) };
+  const channels = ramp ? 3 : 1;
   const target = createFloatTarget(gl, width, strips(options)[0].rows);
   return {
     name: `headless-gl (${gl.getParameter(gl.RENDERER)})`,
     renderStrip({ rows, offset }) {
-      renderer.render({ scale, offset, jitter, z, target, ...configurable });
+      renderer.render({ ...params, offset, target });
       const rgba = target.read();
-      const values = new Float32Array(width * rows);
-      for (let n = 0; n < values.length; n++) values[n] = rgba[4 * n];
+      const values = new Float32Array(width * rows * channels);
+      for (let n = 0; n < width * rows; n++) for (let c = 0; c < channels; c++) values[n * channels + c] = rgba[4 * n + c];
       return values;
     },
     dispose() {

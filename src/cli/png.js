@@ -74,19 +74,21 @@ export function encodePngSamples({ samples, width, height, channels, depth }) {
 }
 
 /**
- * The baked values as a greyscale PNG: each value mapped from `range` to black..white, clamped.
+ * The baked values as a PNG: grey, each value mapped from `range` to black..white, clamped;
+ * or with 3 channels, colours in [0, 1].
  * @param {Float32Array} values top row first
- * @param {{ width: number, height: number, range: number[], depth: 8 | 16 }} options
+ * @param {{ width: number, height: number, range: number[], depth: 8 | 16, channels?: 1 | 3 }} options
  * @returns {Buffer}
  */
-export function encodePng(values, { width, height, range: [low, high], depth }) {
+export function encodePng(values, { width, height, range, depth, channels = 1 }) {
+  const [low, high] = channels === 3 ? [0, 1] : range;
   const max = depth === 16 ? 65535 : 255;
   const samples = new Uint16Array(values.length);
   for (let n = 0; n < values.length; n++) {
     const t = (values[n] - low) / (high - low);
     samples[n] = Math.round(Math.min(1, Math.max(0, t)) * max);
   }
-  return encodePngSamples({ samples, width, height, channels: 1, depth });
+  return encodePngSamples({ samples, width, height, channels, depth });
 }
 
 /** The temporary file a write to `file` goes through. */

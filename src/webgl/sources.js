@@ -175,7 +175,7 @@ function floatLiteral(x) {
 /**
  * @typedef {{ variant: import('../catalogue.js').CellularFunction, output: import('../results.js').CellularOutput,
  *   ramp: import('../ramps.js').CellularRamp, scale: number, offset: [number, number], jitter: number, z: number,
- *   contrast: number, invert: boolean, period?: number[], seed?: number, octaves?: number, lacunarity?: number,
+ *   contrast: number, invert: boolean, period?: [number, number] | [number, number, number], seed?: number, octaves?: number, lacunarity?: number,
  *   gain?: number } & ProgramFeatures} ViewSettings
  */
 

@@ -1,0 +1,65 @@
+// The bake command's --help: one screen, every function and mapping of this version named
+// (the lists come from the catalogue and the tables, so a new one appears by itself).
+import { catalogue, fractals, metrics } from '../catalogue.js';
+import { outputs } from '../results.js';
+import { defaults, limits } from '../limits.js';
+import { ramps } from '../ramps.js';
+import { MAX_SIDE } from './arguments.js';
+
+const WIDTH = 80;
+const INDENT = ' '.repeat(24);
+
+/** Names run into lines no wider than the screen, each line indented under its option. */
+function wrapped(names) {
+  const lines = [];
+  let line = '';
+  for (const name of names) {
+    if (line && INDENT.length + line.length + 1 + name.length > WIDTH) {
+      lines.push(INDENT + line);
+      line = name;
+    } else line = line ? `${line} ${name}` : name;
+  }
+  if (line) lines.push(INDENT + line);
+  return lines.join('\n');
+}
+
+const quoted = (names) => names.map((name) => (name.includes(' ') ? `"${name}"` : name));
+
+export function helpText() {
+  const tiling = Object.keys(catalogue).filter((name) => catalogue[name].configurable !== null || catalogue[name].role === 'configurable');
+  return `Usage: webgl-cellular [options] FILE.png
+
+Bakes cellular (Worley) noise into a PNG: grey, or colour through --ramp. Draws
+with headless-gl (the optional npm package "gl", on an X display) when it can,
+else with the CPU reference, which gives the same values.
+
+  -f, --function NAME   what to draw (default cellular2D):
+${wrapped(Object.keys(catalogue))}
+      --output NAME     what a pixel shows, if the function has it (default F1):
+${wrapped(quoted(Object.keys(outputs)))}
+  -s, --size N|WxH      pixels, up to ${MAX_SIDE} a side (default 512)
+      --scale S         noise units per pixel, a number or fraction (default 1/64)
+      --offset X,Y      noise coordinate of the lower-left corner (default 0,0)
+      --jitter J        feature point jitter in [${limits.jitter.min}, ${limits.jitter.max}] (default: the function's)
+  -z, --z Z             z of the 3D functions (default 0)
+      --range MIN,MAX   the values drawn black and white, clamped (default 0,1)
+      --depth 8|16      bits per sample (default 8)
+      --ramp NAME       a colour image: ${Object.keys(ramps).join(', ')}
+      --contrast C      with --ramp: contrast about 0.5, at least 0 (default 1)
+      --invert          with --ramp: turn the value over
+      --fractal NAME    a sum of octaves of the output: ${Object.keys(fractals).join(', ')}
+      --octaves N       with --fractal: ${limits.octaves.min} to ${limits.octaves.max} (default ${defaults.octaves})
+      --lacunarity L    with --fractal: frequency factor per octave (default ${defaults.lacunarity})
+      --gain G          with --fractal: weight factor per octave (default ${defaults.gain})
+      --seed N          ${limits.seed.min} to ${limits.seed.max}; --seed, --period and --metric are for
+${wrapped(tiling)}
+      --period N[,N,N]  tile every N cells, ${limits.period.min} to ${limits.period.max}, one or one per axis
+      --metric NAME     ${Object.keys(metrics).join(', ')}
+      --cpu             use the CPU reference even when headless-gl works
+  -q, --quiet           print nothing but errors
+  -v, --version         print the version
+  -h, --help            this text
+
+Example: webgl-cellular -f cellular3D --output F2-F1 --ramp magma cells.png
+`;
+}
