@@ -8,16 +8,29 @@ const ratioOf = (section, row) => {
   return reference ? `${fixed(row.median / reference.median, 2)}×` : '—';
 };
 
-// A GPU row no slower than the constant shader measures the harness (pixel output), not its noise.
-function atFloor(section, row) {
+/** How near the constant shader's median a row must be to count as drawn at its speed. */
+const FLOOR_MARGIN = 0.05;
+
+/**
+ * What a GPU row's label adds about the constant shader (the harness floor): "at the floor"
+ * where the row is as fast as it, within FLOOR_MARGIN and the noise, so it measures the
+ * harness (pixel output), not its noise; "too noisy to tell from the floor" where the row's
+ * median is well below the floor's but the repeats spread too far to call them different.
+ * @returns {string | null}
+ */
+export function floorNote(section, row) {
   const floor = section.rows.find((r) => r.id === 'constant');
-  return floor && row.id !== floor.id && !compare(summarise(row.samples), summarise(floor.samples)).differs;
+  if (!floor || row.id === floor.id) return null;
+  const { ratio, differs } = compare(summarise(row.samples), summarise(floor.samples));
+  if (differs) return null;
+  return ratio >= 1 - FLOOR_MARGIN ? 'at the floor' : 'too noisy to tell from the floor';
 }
 
 function table(section, headers) {
   const lines = [`| ${headers.join(' | ')} |`, `| ${headers.map((_, n) => (n ? '---:' : '---')).join(' | ')} |`];
   for (const row of section.rows.map((r) => ({ ...r, ...summarise(r.samples) }))) {
-    const label = atFloor(section, row) ? `${row.label} (at the floor)` : row.label;
+    const note = floorNote(section, row);
+    const label = note ? `${row.label} (${note})` : row.label;
     lines.push(`| ${label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ${fixed(row.spread * 100, 1)}% | ${ratioOf(section, row)} |`);
   }
   return lines.join('\n');
@@ -38,7 +51,7 @@ export function markdownReport(results) {
   if (gpu) {
     out.push(
       `GPU: ${gpu.size}×${gpu.size} ${(gpu.format ?? 'rgba32f').toUpperCase()} target, cells ${1 / gpu.scale} px wide; median of ${gpu.repeats} interleaved repeats; ` +
-        'spread is the interquartile range over the median; "at the floor": no slower than the constant shader, so bound by the harness, not the noise; × is the ratio to the same function\'s F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).',
+        `spread is the interquartile range over the median; "at the floor": as fast as the constant shader (within ${FLOOR_MARGIN * 100}% and the spread), so bound by the harness, not the noise; "too noisy to tell from the floor": slower than the constant shader by its median, but the repeats spread too far to call it measurably slower; × is the ratio to the same function's F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).`,
       '',
       table(gpu, ['GPU program', 'M samples/s', 'spread', '× plain']),
       '',

@@ -6,10 +6,10 @@ import { renderProgramSources } from '../src/index.js';
 import { benchPrograms } from '../bench/gpu-programs.js';
 import { benchGPU } from '../bench/gpu.js';
 import { benchCPU } from '../bench/cpu.js';
-import { markdownReport } from '../bench/report.js';
+import { floorNote, markdownReport } from '../bench/report.js';
 import { judgeTargets } from '../bench/targets.js';
 import { compare, median, spread } from '../bench/stats.js';
-import { benchmarkSection, latestResults, readmePath } from '../bench/readme.js';
+import { benchmarkSection, benchPage, benchPagePath, latestResults, readmePath, regenerated } from '../bench/readme.js';
 import { webgl2 } from './gl.js';
 
 describe('bench statistics', () => {
@@ -23,6 +23,17 @@ describe('bench statistics', () => {
     expect(compare({ median: 102, spread: 0.05 }, { median: 100, spread: 0.01 }).differs).toBe(false);
     expect(compare({ median: 110, spread: 0.05 }, { median: 100, spread: 0.01 }).differs).toBe(true);
   });
+});
+
+test('a row is "at the floor" only when it is as fast as the constant shader; a slow row hidden by noise says so', () => {
+  const section = (samples) => ({ rows: [{ id: 'constant', samples: [1000, 1000, 1000, 1000] }, { id: 'row', samples }] });
+  const note = (samples) => floorNote(section(samples), section(samples).rows[1]);
+  expect(note([1000, 1000, 999, 1001])).toBe('at the floor');
+  expect(note([500, 500, 500, 500])).toBeNull();
+  // A median at a fifth of the floor's, repeats from 50 to 1000: not measurably different, but not at it either.
+  expect(note([50, 150, 250, 1000])).toBe('too noisy to tell from the floor');
+  const floor = section([1, 1]).rows[0];
+  expect(floorNote(section([1, 1]), floor)).toBeNull();
 });
 
 describe('bench programs', () => {
@@ -77,7 +88,13 @@ describe('bench harness, tiny run', () => {
   });
 });
 
-test.runIf(latestResults().length > 0)('the README shows the latest results, as generated', () => {
-  expect(existsSync(readmePath)).toBe(true);
-  expect(readFileSync(readmePath, 'utf8')).toContain(benchmarkSection());
+test.runIf(latestResults().length > 0)('bench/README.md shows the latest results, and both pages are as npm run readme writes them', () => {
+  expect(existsSync(benchPagePath)).toBe(true);
+  const page = readFileSync(benchPagePath, 'utf8');
+  expect(page).toBe(benchPage());
+  // The benchmark tables read the same on their page as they were written (only links move).
+  expect(page).toContain(benchmarkSection().split('\n').slice(2, 8).join('\n'));
+  const readme = readFileSync(readmePath, 'utf8');
+  expect(regenerated(readme), 'README.md: run npm run readme').toBe(readme);
+  expect(readme).toContain('[bench/README.md](bench/README.md)');
 });

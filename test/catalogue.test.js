@@ -7,7 +7,7 @@ import * as cpu from '../src/cpu/index.js';
 import { catalogue, snippetNames, fractals } from '../src/catalogue.js';
 import { results } from '../src/results.js';
 import { drawable } from '../playground/settings.js';
-import { helpText } from '../src/cli/arguments.js';
+import { helpText } from '../src/cli/help-text.js';
 import { catalogueSection } from '../bench/readme.js';
 
 const names = Object.keys(catalogue);

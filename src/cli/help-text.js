@@ -38,7 +38,7 @@ ${wrapped(Object.keys(catalogue))}
       --output NAME     what a pixel shows, if the function has it (default F1):
 ${wrapped(quoted(Object.keys(outputs)))}
   -s, --size N|WxH      pixels, up to ${MAX_SIDE} a side (default 512)
-      --scale S         noise units per pixel, a number or fraction (default 1/64)
+      --scale S         noise units per pixel, e.g. 0.02 or 1/32 (default 1/64)
       --offset X,Y      noise coordinate of the lower-left corner (default 0,0)
       --jitter J        feature point jitter in [${limits.jitter.min}, ${limits.jitter.max}] (default: the function's)
   -z, --z Z             z of the 3D functions (default 0)

@@ -8,6 +8,7 @@ import {
   CellularError,
   outputs,
   catalogue,
+  shadertoySource,
   type CellularOutput,
   type CellularRenderer,
   type CellularSampler,
@@ -15,9 +16,12 @@ import {
   type FloatTarget,
 } from 'webgl-cellular';
 import { createCellularRenderer as createLeanRenderer, snippetsNeeded } from 'webgl-cellular/webgl';
+import { cellular2D as cellular2DMin } from 'webgl-cellular/glsl-min';
 import { cellular3D as cellular3DOnCpu, cellular2DInt as cellular2DIntOnCpu, bruteForce } from 'webgl-cellular/cpu';
 
 const snippet: string = cellular2D;
+const smallest: string = cellular2DMin;
+const image: string = shadertoySource({ variant: 'cellular3D', output: 'F1', ramp: 'grey', scale: 1 / 64, offset: [0, 0], jitter: 1, z: 0, contrast: 1, invert: false, width: 512, speed: 0.25 });
 const fragment = `#version 300 es\nprecision highp float;\n${snippet}\nout vec4 color;\nvoid main() { color = vec4(cellular2D(gl_FragCoord.xy / 64.0).x); }`;
 
 const names: CellularFunction[] = Object.keys(catalogue) as CellularFunction[];
@@ -59,6 +63,10 @@ function misuse(gl: WebGL2RenderingContext) {
   bruteForce('cellular4D', [0.5, 0.5]);
   // @ts-expect-error: snippets are GLSL strings by name
   createLeanRenderer(gl, { variant: 'cellular2D', snippets: [cellular2D] });
+  // @ts-expect-error: a period has one integer per axis, two or three
+  createCellularRenderer(gl, { variant: 'cellular2D', configurable: true }).render({ period: [4, 4, 4, 4] });
+  // @ts-expect-error: the Shadertoy form takes a view, not a name
+  shadertoySource('cellular2D');
   // @ts-expect-error: points are a Float32Array
   createCellularSampler(gl).sample([0.5, 0.5]);
 }
@@ -67,4 +75,4 @@ const [f1, f2]: [number, number] = bruteForce('cellular2x2', [0.5, 0.5], 1);
 const [g1]: [number, number] = cellular2DIntOnCpu({ cell: [7, -3], fraction: [0.25, 0.5] });
 const error: Error = new CellularError('message');
 
-export { fragment, names, defaultJitter, glslName, draw, sample, misuse, f1, f2, g1, error };
+export { fragment, smallest, image, names, defaultJitter, glslName, draw, sample, misuse, f1, f2, g1, error };
