@@ -178,7 +178,9 @@ test('npm pack in a clone without node_modules says to run npm ci, and packs not
   try {
     const files = execFileSync('git', ['ls-files', '--cached', '--others', '--exclude-standard'], { cwd: root, encoding: 'utf8' }).split('\n').filter(Boolean);
     for (const file of files) cpSync(join(root, file), join(clone, file), { recursive: true });
-    const { status, stderr } = spawnSync('npm', ['pack', '--pack-destination', clone], { cwd: clone, encoding: 'utf8' });
+    // Nothing but the clone: no NODE_PATH to find a TypeScript elsewhere.
+    const env = Object.fromEntries(Object.entries(process.env).filter(([key]) => key !== 'NODE_PATH'));
+    const { status, stderr } = spawnSync('npm', ['pack', '--pack-destination', clone], { cwd: clone, encoding: 'utf8', env });
     expect(stderr).toContain('Run `npm ci` (or `npm install`) first, then `npm pack` again.');
     expect(status).not.toBe(0);
     expect(readdirSync(clone).filter((file) => file.endsWith('.tgz'))).toEqual([]);
