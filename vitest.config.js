@@ -37,9 +37,10 @@ const gl = [
   'test/outputs.test.js',
   'test/periodic.test.js',
   'test/renderer.test.js',
+  'test/snippet-forms.test.js',
 ];
 const browser = ['test/playground.test.js', 'test/three-example.test.js'];
-const pkg = ['test/package.test.js', 'test/cli.test.js'];
+const pkg = ['test/package.test.js', 'test/cli.test.js', 'test/readme-examples.test.js'];
 
 export default defineConfig({
   test: {
