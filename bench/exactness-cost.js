@@ -8,12 +8,13 @@
 // is shipped ÷ ringless, median and interquartile spread, and whether it meets 0.97.
 // Usage: npm run bench:exactness [-- --rounds N --size N]
 import { fileURLToPath } from 'node:url';
+import { integerOption } from './integer-option.js';
 import createGL from 'gl';
 import * as snippets from '../src/generated/glsl.js';
 import { catalogue } from '../src/catalogue.js';
 import { HEADER, vertexSource } from '../src/webgl/sources.js';
 import { createProgramFromSources } from '../src/index.js';
-import { rendererInfo } from './gpu.js';
+import { createByteTarget, rendererInfo } from './gpu.js';
 import { median, spread } from './stats.js';
 
 export const EVALUATIONS = 16;
@@ -66,23 +67,13 @@ export function cases() {
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
-  const option = (flag, fallback) => {
-    const at = process.argv.indexOf(flag);
-    const value = at > 0 ? Number(process.argv[at + 1]) : fallback;
-    if (!Number.isInteger(value) || value < 1) throw new Error(`${flag} must be a positive integer, got ${process.argv[at + 1]}`);
-    return value;
-  };
-  const rounds = option('--rounds', 9);
-  const size = option('--size', 1024);
+  const rounds = integerOption('--rounds', 9);
+  const size = integerOption('--size', 1024);
   const gl = createGL(1, 1, { createWebGL2Context: true });
   if (!gl) throw new Error('no WebGL2 context: run through scripts/with-display.js');
 
-  const texture = gl.createTexture();
-  gl.bindTexture(gl.TEXTURE_2D, texture);
-  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, size, size);
-  const framebuffer = gl.createFramebuffer();
-  gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
-  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+  const target = createByteTarget(gl, size);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, target.framebuffer);
   gl.viewport(0, 0, size, size);
   gl.bindVertexArray(gl.createVertexArray());
   const pixel = new Uint8Array(4);
@@ -142,6 +133,5 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     const m = median(ratios);
     console.log(`${label.padEnd(48)} ${m.toFixed(3)}  ±${(spread(ratios) * m).toFixed(3)}  ${m >= TARGET ? 'meets' : 'misses'} ${TARGET}`);
   }
-  gl.deleteFramebuffer(framebuffer);
-  gl.deleteTexture(texture);
+  target.dispose();
 }

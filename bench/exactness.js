@@ -9,6 +9,7 @@
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { integerOption } from './integer-option.js';
 import { layouts, walkPeriod, walkedFunctions, TIE } from './period-walk.js';
 import { JITTERS } from './accuracy.js';
 import { random } from '../test/random.js';
@@ -77,14 +78,8 @@ export function exactness(name, { depth, points, log = () => {} }) {
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
-  const option = (flag, fallback) => {
-    const at = process.argv.indexOf(flag);
-    const value = at > 0 ? Number(process.argv[at + 1]) : fallback;
-    if (!Number.isInteger(value) || value < 1) throw new Error(`${flag} must be a positive integer, got ${process.argv[at + 1]}`);
-    return value;
-  };
-  const depth = option('--depth', 8);
-  const points = option('--points', 16);
+  const depth = integerOption('--depth', 8);
+  const points = integerOption('--points', 16);
   const rings = ringShares();
   const walks = Object.keys(layouts).map((name) => exactness(name, { depth, points, log: (line) => console.error(line) }));
   const path = join(dirname(fileURLToPath(import.meta.url)), 'results', 'exactness.json');

@@ -41,7 +41,7 @@ function prepare(gl, entry, target, vertexArray) {
  * An RGBA8 target: a quarter of RGBA32F's bytes per pixel, to tell a GPU whose pixel output
  * limits the bench (the constant shader gets faster) from one whose shading does.
  */
-function createByteTarget(gl, size) {
+export function createByteTarget(gl, size) {
   const texture = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, texture);
   gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, size, size);
