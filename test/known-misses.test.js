@@ -5,6 +5,7 @@
 // At each, the reference cellular3D keeps the reference code's wrong F1, and every function
 // that claims exact F1 gets the true one: F1 equal to the brute force, its edge distance
 // non-negative and within 1e-5 of the float64 truth, its gradient towards the true nearest point.
+import { readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
 import { catalogue } from '../src/catalogue.js';
@@ -54,4 +55,17 @@ describe.each(MISSES_BEYOND_BLOCK)('%s at jitter 1: P = %j', (name, P, blockF1, 
     expect(truth[0]).toBeCloseTo(trueF1, 6);
     expect(cpu[name](P, 1)).toEqual(truth);
   });
+});
+
+test('the least-jitter miss the full period walk recorded is a miss of cellular3D, and cellular3DCell gets it right', () => {
+  const { walks } = JSON.parse(readFileSync(new URL('../bench/results/exactness.json', import.meta.url), 'utf8'));
+  const { cell, P, jitter, blockF1, trueF1 } = walks.find((walk) => walk.name === 'cellular3D').firstMiss;
+  // The walk's points are dyadic fractions: cell + P is exact in float32.
+  const point = cell.map((c, axis) => Math.fround(c + P[axis]));
+  expect(point.map((v, axis) => v - cell[axis])).toEqual(P);
+  const j = Math.fround(jitter);
+  const [F1] = cpu.cellular3D(point, j);
+  const [T1] = cpu.bruteForce('cellular3D', point, j);
+  expect(F1 - T1).toBeCloseTo(blockF1 - trueF1, 5);
+  expect(cpu.cellular3DCell(point, j).F[0]).toBe(T1);
 });
