@@ -149,7 +149,8 @@ for bit. Each function that says so rests on one of three arguments:
    the GPU against the CPU where it is). The integer hash's offsets are continuous, so for its
    family this proof is the only route.
 2. *The 2×2 argument* (\`cellular2x2Exact\`, \`cellular2x2x2Exact\` and their integer twins, up to
-   their default jitter). \`cellular2x2Exact\` keeps \`cellular2D\`'s feature points and searches
+   their default jitter; \`cellular2x2x2\` and \`cellular2x2x2Int\` up to 42/107, since their points sit
+   about the 8 cube corners around P, the same geometry). \`cellular2x2Exact\` keeps \`cellular2D\`'s feature points and searches
    the 2×2 cells whose centres surround P, picked by the quadrant of its cell that P is in. A
    cell outside that block is beaten by the block cell beside it: at least 1 − 2r farther in
    squared distance across the block's edge, at most 2r nearer along the other axis. So the

@@ -47,6 +47,8 @@ const EXACT_2X2X2 = 42 / 107;
 const block = (from, to, quadrant = false, rings = 0, provenFrom = 0) => Object.freeze({ from, to, quadrant, rings, provenFrom });
 const BLOCK_3 = block(-1, 1);
 const BLOCK_2 = block(0, 1);
+// The 2×2×2 layout's points sit about the 8 corners around P: the quadrant argument holds as it stands.
+const CORNER_2 = block(0, 1, false, 0, EXACT_2X2X2);
 // Exact: one ring more where needed (two for Manhattan 3D, whose F1 reaches farther).
 const EXACT_3 = block(-1, 1, false, 1);
 const EXACT_3_MANHATTAN = block(-1, 1, false, 2);
@@ -70,7 +72,7 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   cellular2D: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic2D', bruteForce: 'cellular2DBruteForce' }),
   cellular2x2: entry({ dimension: 2, points: 'shifted', block: BLOCK_2, defaultJitter: 0.8 }),
   cellular3D: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodic3D', bruteForce: 'cellular3DBruteForce' }),
-  cellular2x2x2: entry({ dimension: 3, points: 'corner', block: BLOCK_2, defaultJitter: 0.8 }),
+  cellular2x2x2: entry({ dimension: 3, points: 'corner', block: CORNER_2, defaultJitter: 0.8 }),
   // Cell identity, edge distance and gradients over cellular2D's and cellular3D's points.
   cellular2DCell: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'cellular2DCellResult' }),
   cellular3DCell: entry({ dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'cellular3DCellResult' }),
@@ -86,7 +88,7 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   cellular2DInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: EXACT_3, defaultJitter: 1 }),
   cellular2x2Int: entry({ dimension: 2, hash: 'pcg3d', points: 'shifted', block: BLOCK_2, defaultJitter: 0.8 }),
   cellular3DInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: EXACT_3, defaultJitter: 1 }),
-  cellular2x2x2Int: entry({ dimension: 3, hash: 'pcg3d', points: 'corner', block: BLOCK_2, defaultJitter: 0.8 }),
+  cellular2x2x2Int: entry({ dimension: 3, hash: 'pcg3d', points: 'corner', block: CORNER_2, defaultJitter: 0.8 }),
   cellular2x2ExactInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2 }),
   cellular2x2x2ExactInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: OCTANT_2, defaultJitter: EXACT_2X2X2 }),
   // A 2D search whose points sit off the plane, to look like a slice of 3D noise.
