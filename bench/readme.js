@@ -124,9 +124,11 @@ Every figure below comes from \`npm run accuracy\` and \`npm run precision\` (JS
 \`bench/results/\`); \`npm run readme\` writes this section from them.
 
 **Exact F1, and how each claim is known.** "Exact" here means that no feature point is
-nearer P than the one the search returns (in exact arithmetic on the float32 inputs; ties
-within ${exactness.tie} in squared distance aside), so the GPU's float32 F1 is the brute force's, bit
-for bit. Each function that says so rests on one of three arguments:
+nearer P than the one the search returns. For the searches with a ring the float32 F1 is then
+the brute force's bit for bit; for the walked ones (argument 3, in exact arithmetic on the
+layout's offsets, ties within ${exactness.tie} in squared distance aside) it can differ from the
+brute force only at a near tie, by the float32 rounding of the points (under 10⁻⁶). Each
+function that says so rests on one of three arguments:
 
 1. *The ring where needed, a proof* (\`cellular3DCell\`, \`cellular3DEdge\`, \`cellular3DGrad\`,
    \`cellularPeriodic2D\`, \`cellularPeriodic3D\`, \`cellular2DInt\`, \`cellular3DInt\`, and the
