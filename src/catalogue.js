@@ -44,6 +44,14 @@
 const EXACT_2X2 = 7 / 12;
 const EXACT_2X2X2 = 42 / 107;
 
+/**
+ * @param {number} from
+ * @param {number} to
+ * @param {boolean} [quadrant]
+ * @param {number} [rings]
+ * @param {number} [provenFrom]
+ * @returns {Readonly<CellularBlock>}
+ */
 const block = (from, to, quadrant = false, rings = 0, provenFrom = 0) => Object.freeze({ from, to, quadrant, rings, provenFrom });
 const BLOCK_3 = block(-1, 1);
 const BLOCK_2 = block(0, 1);

@@ -49,8 +49,12 @@ describe.each(['cellular3D', 'cellular2x2x2'])('%s on a subset of the period', (
   });
 
   test('the misses it samples at jitter 1 are misses of the float32 CPU reference too', { timeout: 120_000 }, () => {
+    // One slab, x = 40, where these 64 points a flagged cell find cellular3D's rare misses (about 1 point in 1.6 million).
+    function* slab() {
+      for (let y = 0; y < 289; y++) for (let z = 0; z < 289; z++) yield [40, y, z];
+    }
     const misses = [];
-    walkPeriod(name, { cells: slabs(), sample: { jitter: 1, points: 8, random: random(4) }, onMiss: (miss) => misses.push(miss) });
+    walkPeriod(name, { cells: slab(), sample: { jitter: 1, points: 64, random: random(11) }, onMiss: (miss) => misses.push(miss) });
     expect(misses.length).toBeGreaterThan(0);
     let checked = 0;
     for (const { cell, P, blockF1, trueF1 } of misses.slice(0, 200)) {
