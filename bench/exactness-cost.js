@@ -7,6 +7,8 @@
 // rate is printed beside them). The two forms are timed in interleaved rounds; the report
 // is shipped ÷ ringless, median and interquartile spread, and whether it meets 0.97.
 // Usage: npm run bench:exactness [-- --rounds N --size N]
+import { writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { integerOption } from './integer-option.js';
 import createGL from 'gl';
@@ -105,6 +107,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
       shipped: calibrate({ program: programOf(fragmentOf(name, source, metric), name), jitter }),
       ringless: calibrate({ program: programOf(fragmentOf(name, ringless, metric), `${name} without rings`), jitter }),
       ratios: [],
+      rates: [],
     };
   });
   const constantRates = [];
@@ -122,6 +125,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
         ringless = time(pair.ringless);
       }
       pair.ratios.push(ringless / shipped); // throughput ratio: shipped's rate over ringless's
+      pair.rates.push((size * size * EVALUATIONS) / shipped / 1e6);
     }
     console.error(`round ${round + 1}/${rounds}`);
   }
@@ -129,9 +133,15 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   console.log(`${info}; ${size}×${size} RGBA8, ${EVALUATIONS} evaluations per pixel, ${rounds} interleaved rounds`);
   console.log(`constant shader: ${median(constantRates).toFixed(0)} M pixels/s`);
   console.log('shipped ÷ without rings (throughput; 1 = free), median and interquartile spread:');
-  for (const { label, ratios } of pairs) {
-    const m = median(ratios);
-    console.log(`${label.padEnd(48)} ${m.toFixed(3)}  ±${(spread(ratios) * m).toFixed(3)}  ${m >= TARGET ? 'meets' : 'misses'} ${TARGET}`);
+  const rows = pairs.map(({ label, ratios, rates }) => ({ label, ratio: median(ratios), spread: spread(ratios) * median(ratios), evaluations: median(rates) }));
+  for (const { label, ratio, spread: plusMinus } of rows) {
+    console.log(`${label.padEnd(48)} ${ratio.toFixed(3)}  ±${plusMinus.toFixed(3)}  ${ratio >= TARGET ? 'meets' : 'misses'} ${TARGET}`);
   }
   target.dispose();
+  // One results file per kind of renderer: the README's table shows each.
+  const kind = /llvmpipe/i.test(info) ? 'llvmpipe' : /swiftshader/i.test(info) ? 'swiftshader' : info.match(/NVIDIA [^(,)]*/)?.[0].trim().replace(/\W+/g, '-') ?? 'gpu';
+  const path = join(dirname(fileURLToPath(import.meta.url)), 'results', `exactness-cost-${kind}.json`);
+  const meta = { date: new Date().toISOString().slice(0, 10), renderer: info, size, evaluations: EVALUATIONS, rounds, target: TARGET, constant: median(constantRates) };
+  writeFileSync(path, JSON.stringify({ ...meta, rows }, null, 2) + '\n');
+  console.log(`wrote ${path}`);
 }

@@ -81,6 +81,31 @@ function ringTable(exactness) {
   return lines.join('\n');
 }
 
+/** The cost of the rings, from every bench/results/exactness-cost-*.json (npm run bench:exactness). */
+function ringCostText() {
+  const files = readdirSync(resultsDir).filter((f) => /^exactness-cost-.*\.json$/.test(f)).sort();
+  if (files.length === 0) return 'What the rings cost on the GPU has not been measured yet (`npm run bench:exactness`).';
+  const runs = files.map(readResults);
+  const head = `| case | ${runs.map((r) => `${r.renderer.replace(/\|/g, '/')} (${r.date})`).join(' | ')} |`;
+  const lines = [head, `|---|${runs.map(() => '---|').join('')}`];
+  for (const { label } of runs[0].rows) {
+    const cell = (run) => {
+      const row = run.rows.find((r) => r.label === label);
+      return row ? `${row.ratio.toFixed(2)} ± ${row.spread.toFixed(2)}` : '—';
+    };
+    lines.push(`| ${label} | ${runs.map(cell).join(' | ')} |`);
+  }
+  const r = runs[0];
+  return (
+    `What the rings cost (\`npm run bench:exactness\`): each function as shipped against the same source with its ring loops cut out ` +
+    `(the function before exactness), ${r.evaluations} evaluations a pixel into RGBA8 so the noise and not the pixel write sets the time, ` +
+    `in ${r.rounds} interleaved rounds; throughput shipped ÷ ringless, median ± interquartile range (1 is free; the aim is ≥ ${r.target} where the ring is rarely taken). ` +
+    'A software renderer runs a group of pixels together and pays for any code a branch holds, so these ratios are a worst case for the code size; ' +
+    'above their default jitter the 2×2 Exact searches take the ring often and pay in full.\n\n' +
+    lines.join('\n')
+  );
+}
+
 function walkTable(exactness) {
   const lines = ['| search | its F1 is that of | cells walked | cells flagged | F1 proven exact for jitter ≤ | least jitter of a miss found |', '|---|---|---|---|---|---|'];
   for (const walk of exactness.walks) {
@@ -182,6 +207,8 @@ How often the functions of argument 1 take a ring: the share of ${exactness.ring
 jitter they do not check).
 
 ${ringTable(exactness)}
+
+${ringCostText()}
 
 So \`cellular2D\` (with \`cellular2DCell\`, \`cellular2DEdge\` and \`cellular2DGrad\`, which search its
 points in its block) and \`cellularSlice2D\` have exact F1 at every jitter, thanks to their
