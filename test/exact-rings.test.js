@@ -77,3 +77,27 @@ test.each([
   if (metric === 'manhattan') expect(rings, label).toBeGreaterThan(0);
   expectAgreement(compare(gl, variant, points, { jitter: 1, configurable: true, metric }), label, TOLERANCE);
 });
+
+// The integer-hash searches take their ring about once in 10^5 points; points near a cell
+// face take it more often, so a scan there finds centres for the comparison.
+test.each([
+  ['cellular2DInt', 2],
+  ['cellular3DInt', 3],
+])('%s around points where its ring is taken, jitter 1', (name, components) => {
+  const next = random(21);
+  const centres = [];
+  for (let n = 0; n < 2e6 && centres.length < 2; n++) {
+    const cell = Array.from({ length: components }, () => Math.floor((next() * 2 - 1) * 2e9));
+    const fraction = Array.from({ length: components }, () => Math.fround(next()));
+    const axis = Math.floor(next() * components);
+    fraction[axis] = Math.fround(next() < 0.5 ? next() * 0.03 : 1 - next() * 0.03);
+    if (ringFacts(name, cell, fraction, 1).ring) centres.push({ cell, fraction });
+  }
+  expect(centres.length).toBe(2);
+  for (const centre of centres) {
+    const { input, rings } = around(name, centre);
+    const label = `${name} around ${JSON.stringify(centre)}: ${rings} of ${COUNT} points take the ring`;
+    expect(rings, label).toBeGreaterThan(0);
+    expectAgreement(compare(gl, name, input, { jitter: 1 }), label, TOLERANCE);
+  }
+});
