@@ -5,7 +5,7 @@
 // The squared distances come from cellular3D's own row helper, so the F1 and F2 found
 // here are cellular3D's, bit for bit, wherever F1 is within the bound of
 // cellular-outside.glsl; elsewhere the shell of cubes two away is searched too, so F1 is
-// exact at every jitter. Cells are offsets from P's cube, in [-2, 2]^3.
+// proven exact at every jitter. Cells are offsets from P's cube, in [-2, 2]^3.
 #include "cellular3D.glsl"
 #include "cellular-point3D.glsl"
 #include "cellular-outside.glsl"

@@ -1,6 +1,6 @@
 // webgl-cellular: how near P any feature point outside a search block can be, so that a
 // search can tell, from its F1, whether a point outside could be nearer, and add a ring of
-// cells only then. Used by the functions that are exact in F1 at every jitter.
+// cells only then. Used by the functions proven exact in F1 at every jitter.
 //
 // Every feature point lies within jitter * 3/7 of its cell's anchor on each axis (5/12 on z,
 // less). A point is at least as far from P, in every metric here, as along any one axis.

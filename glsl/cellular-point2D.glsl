@@ -1,7 +1,7 @@
 // webgl-cellular: where cellular2D puts the feature point of one cell: its hash, its offset
 // and P minus the point, with cellular2D's operations, so a distance computed from these is
 // the one cellular2D computes, bit for bit. Shared by the functions that visit cells one by
-// one (the nearest-cell search, edges, gradients, and the rings of the exact searches).
+// one (the nearest-cell search, edges, gradients, and the rings of the searches proven exact).
 #include "cellular-hash.glsl"
 #ifndef CELLULAR_POINT_2D_GLSL
 #define CELLULAR_POINT_2D_GLSL

@@ -1,7 +1,7 @@
 // webgl-cellular: where cellular3D puts the feature point of one cube: its hash, its offset
 // and P minus the point, with cellular3D's operations, so a distance computed from these is
 // the one cellular3D computes, bit for bit. Shared by the functions that visit cubes one by
-// one (the nearest-cube search, edges, gradients, and the shells of the exact searches).
+// one (the nearest-cube search, edges, gradients, and the shells of the searches proven exact).
 #include "cellular-hash.glsl"
 #ifndef CELLULAR_POINT_3D_GLSL
 #define CELLULAR_POINT_3D_GLSL

@@ -8,7 +8,7 @@
 //
 // Returns vec2(F1, F2) over a 3x3 cell search, as cellular2D: the feature points lie within
 // jitter * 3/7 of their cell's centre, but at any of 2^24 positions per axis, not 7.
-// Accuracy: F1 is exact at every jitter: where F1 exceeds the bound of cellular-outside.glsl
+// Accuracy: F1 is proven exact at every jitter: where F1 exceeds the bound of cellular-outside.glsl
 // (rare: README, Accuracy), the ring of cells two away is searched too. F2 can, rarely,
 // miss a point two cells away.
 // Precision: the pattern does not repeat within +-2^31 cells. Given as cell and fraction,

@@ -9,7 +9,7 @@
 // Cost: 4 feature points; about twice the speed of cellular2D.
 // Accuracy: F1 is mostly right and its errors are small and local; F2 is often wrong and
 // has sharp discontinuities. Lower jitter gives fewer errors. The points lean toward one
-// corner of their cell, so no jitter above 0 makes F1 exact (the period walk finds misses
+// corner of their cell, so no jitter above 0 makes F1 exact (an exhaustive walk finds misses
 // at every jitter; README, Accuracy).
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"

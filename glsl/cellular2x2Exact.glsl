@@ -1,4 +1,4 @@
-// webgl-cellular: cellular2x2Exact, 2D cellular noise over a 2x2 search whose F1 is exact.
+// webgl-cellular: cellular2x2Exact, 2D cellular noise over a 2x2 search whose F1 is proven exact.
 // Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
 // bound: webgl-cellular. Written anew here.
 //
@@ -8,7 +8,7 @@
 // Returns vec2(F1, F2) over the 4 cells whose centres surround P: cellular2D's feature points
 // (within jitter * 3/7 of each cell's centre), searched in the 2x2 block picked by the quadrant
 // of its cell that P lies in. Cost: 4 feature points, as cellular2x2, and one comparison.
-// Accuracy: F1 is exact at every jitter (it equals cellular2D's); F2 is approximate. Up to
+// Accuracy: F1 is proven exact at every jitter (it equals cellular2D's); F2 is approximate. Up to
 // 7/12 the block alone holds F1; above, where F1 exceeds the bound of cellular-outside.glsl,
 // the 12 cells around the block are searched too (README, Accuracy: how often). Why the
 // block holds F1 up to 7/12: let r = jitter * 3/7 bound each point's offset per axis, and

@@ -6,7 +6,7 @@
 //   vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
 //   vec2 cellular2x2ExactInt(vec2 P)  and  cellular2x2ExactInt(vec2 P, float jitter)
 //
-// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 is exact at every
+// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 is proven exact at every
 // jitter (it equals cellular2DInt's): up to 7/12 the block alone holds it, since the offsets
 // lie within jitter * 3/7 of each cell's centre and cellular2x2Exact's argument holds as it
 // stands; above, the 12 cells around the block are searched where F1 exceeds the bound of

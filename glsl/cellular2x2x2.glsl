@@ -7,7 +7,7 @@
 // Returns vec2(F1, F2): distances from P to the nearest and second-nearest feature point
 // among the 8 cubes around P. F1 lies in [0, about 1.3].
 // Cost: 8 feature points; about three times the speed of cellular3D, near cellular2D.
-// Accuracy: F1 is almost always right, and exact for jitter <= 42/107: the points sit
+// Accuracy: F1 is almost always right, and proven exact for jitter <= 42/107: the points sit
 // symmetrically about the 8 corners that surround P (the argument is in
 // cellular2x2x2Exact.glsl); an exhaustive walk over the hash's period extends that to
 // jitter <= 0.415, and finds a miss at 0.419 (README, Accuracy). F2 is wrong more often,

@@ -1,4 +1,4 @@
-// webgl-cellular: cellular2x2x2Exact, 3D cellular noise over a 2x2x2 search whose F1 is exact.
+// webgl-cellular: cellular2x2x2Exact, 3D cellular noise over a 2x2x2 search whose F1 is proven exact.
 // Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
 // bound: webgl-cellular. Written anew here.
 //
@@ -9,7 +9,7 @@
 // (offsets within jitter * (3/7, 3/7, 5/12) of each cube's centre), searched in the 2x2x2
 // block picked by the octant of its cube that P lies in. Cost: 8 feature points, as
 // cellular2x2x2.
-// Accuracy: F1 is exact at every jitter; F2 is approximate. Up to 42/107 (about 0.39) the
+// Accuracy: F1 is proven exact at every jitter; F2 is approximate. Up to 42/107 (about 0.39) the
 // block alone holds F1; above, where F1 exceeds the bound of cellular-outside.glsl, the 56
 // cubes around the block are searched too (README, Accuracy: how often). Why the block
 // holds F1 up to 42/107: let the offsets be bounded by rx, ry, rz per axis and put the block's

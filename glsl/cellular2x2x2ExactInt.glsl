@@ -6,7 +6,7 @@
 //   vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter)   f in [0, 1): P = cell + f
 //   vec2 cellular2x2x2ExactInt(vec3 P)  and  cellular2x2x2ExactInt(vec3 P, float jitter)
 //
-// Returns vec2(F1, F2) over the 8 cubes whose centres surround P. F1 is exact at every
+// Returns vec2(F1, F2) over the 8 cubes whose centres surround P. F1 is proven exact at every
 // jitter (it equals cellular3DInt's): up to 42/107 the block alone holds it, since the
 // offsets lie within jitter * (3/7, 3/7, 5/12) of each cube's centre and
 // cellular2x2x2Exact's argument holds as it stands; above, the 56 cubes around the block

@@ -8,7 +8,7 @@
 //
 // Returns vec2(F1, F2) over the 8 cubes above P's cube's lower corner, with cellular2x2x2's
 // layout: points around each cube's lower corner, offsets within jitter * (3/7, 3/7, 5/12).
-// F1 almost always right and exact for jitter <= 42/107 (cellular2x2x2Exact.glsl's argument
+// F1 almost always right and proven exact for jitter <= 42/107 (cellular2x2x2Exact.glsl's argument
 // holds for any offsets so bounded); F2 wrong more often, as cellular2x2x2.
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"

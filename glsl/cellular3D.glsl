@@ -12,7 +12,7 @@
 // 289^3 period proves (bench/period-walk.js; README, Accuracy). Above it, in rare spots, a
 // point two cubes away is nearer (P = (56.0198, 66.1186, 99.8539), jitter 1: F1 1.10191,
 // true 1.10038; the first miss found is at jitter 0.846), as in the reference code, whose
-// values this keeps. cellular3DCell, cellular3DEdge and cellular3DGrad are exact at every
+// values this keeps. cellular3DCell, cellular3DEdge and cellular3DGrad are proven exact at every
 // jitter. F2 can, rarely, miss a point two cells away at jitter near 1.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"

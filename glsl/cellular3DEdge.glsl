@@ -11,7 +11,7 @@
 // any point is from its nearest feature point).
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws walls of even thickness.
-// Exact at every P and jitter: the nearest point a is the true one (the search adds the
+// Proven exact at every P and jitter: the nearest point a is the true one (the search adds the
 // shell of cubes two away where a point there could be nearer, cellular-outside.glsl), and
 // b's plane is at least (|b - P| - F1) / 2 from P, and a point 3 cubes
 // away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the 5x5x5

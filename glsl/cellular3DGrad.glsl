@@ -5,7 +5,7 @@
 //   cellular3DGradResult cellular3DGrad(vec3 P, float jitter)   jitter in [0, 1]
 //
 // Returns a cellular3DGradResult:
-//   F       vec2(F1, F2), F1 exact at every jitter: equal to cellular3D(P, jitter)
+//   F       vec2(F1, F2), F1 proven exact at every jitter: equal to cellular3D(P, jitter)
 //           bit for bit, except where F1 exceeds the bound of cellular-outside.glsl (rare:
 //           README, Accuracy) and the shell of cubes two away is searched too; there
 //           the nearest point can be one that cellular3D misses

@@ -8,7 +8,7 @@
 //
 // Returns vec2(F1, F2) over a 3x3x3 cube search, as cellular3D: offsets from each cube's
 // centre within jitter * (3/7, 3/7, 5/12), at 2^24 positions per axis.
-// Accuracy: F1 is exact at every jitter: where F1 exceeds the bound of cellular-outside.glsl
+// Accuracy: F1 is proven exact at every jitter: where F1 exceeds the bound of cellular-outside.glsl
 // (rare: README, Accuracy), the shell of cubes two away is searched too. F2 can, rarely,
 // miss a point two cubes away.
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.

@@ -20,7 +20,7 @@
 // [0, about 1.3]; Manhattan distances are up to sqrt(2) times larger, Chebyshev smaller.
 // Cost: cellular2D plus three permutations (the seed) and the wraps of P's indices
 // (README: measured).
-// Accuracy: F1 is exact under every metric at every jitter: where F1 exceeds the bound of
+// Accuracy: F1 is proven exact under every metric at every jitter: where F1 exceeds the bound of
 // cellular-outside.glsl (under Manhattan about 1 point in 170 at jitter 1, README), the ring
 // of cells two away is searched too. F2 can miss a point two cells away (README: how often).
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps

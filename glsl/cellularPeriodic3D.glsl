@@ -16,7 +16,7 @@
 // Returns vec2(F1, F2) under the metric, from a 3x3x3 cell search. Euclidean F1 lies in
 // [0, about 1.5]; Manhattan distances are up to sqrt(3) times larger, Chebyshev smaller.
 // Cost: cellular3D plus three permutations (the seed) and the wraps of P's indices.
-// Accuracy: F1 is exact under every metric at every jitter: where F1 exceeds the bound of
+// Accuracy: F1 is proven exact under every metric at every jitter: where F1 exceeds the bound of
 // cellular-outside.glsl (under Manhattan about 1 point in 17 at jitter 1, README), the shell
 // of cubes two away is searched too, and under Manhattan, whose F1 reaches 2.79, the shell
 // three away where F1 still exceeds the bound. F2 can miss a point two cells away.
