@@ -10,7 +10,7 @@
 
 /**
  * @typedef {object} PeriodicOptions
- * @property {number[]} [period] integers in limits.period, one per axis; untiled (limits.period.max) by default
+ * @property {[number, number] | [number, number, number]} [period] integers in limits.period, one per axis; untiled (limits.period.max) by default
  * @property {number} [seed] an integer in limits.seed: which of 17 uncorrelated patterns; defaults.seed by default
  * @property {CellularMetric} [metric] defaults.metric by default
  */
