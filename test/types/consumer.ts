@@ -17,7 +17,7 @@ import {
 } from 'webgl-cellular';
 import { createCellularRenderer as createLeanRenderer, snippetsNeeded } from 'webgl-cellular/webgl';
 import { cellular2D as cellular2DMin } from 'webgl-cellular/glsl-min';
-import { cellular3D as cellular3DOnCpu, cellular2DInt as cellular2DIntOnCpu, bruteForce } from 'webgl-cellular/cpu';
+import { cellular3D as cellular3DOnCpu, cellular2DInt as cellular2DIntOnCpu, cellularPeriodic2D as cellularPeriodic2DOnCpu, bruteForce } from 'webgl-cellular/cpu';
 
 const snippet: string = cellular2D;
 const smallest: string = cellular2DMin;
@@ -76,3 +76,8 @@ const [g1]: [number, number] = cellular2DIntOnCpu({ cell: [7, -3], fraction: [0.
 const error: Error = new CellularError('message');
 
 export { fragment, smallest, image, names, defaultJitter, glslName, draw, sample, misuse, f1, f2, g1, error };
+
+// The CPU's period is a tuple as well.
+cellularPeriodic2DOnCpu([0.5, 0.5], 1, { period: [4, 4] });
+// @ts-expect-error: one integer per axis, two or three
+cellularPeriodic2DOnCpu([0.5, 0.5], 1, { period: [4, 4, 4, 4] });
