@@ -1,7 +1,12 @@
 // The renderer options and draw parameters of the configurable functions and fractal sums,
-// from the settings: only what the current function can take, so that switching to a
-// function without a configurable form keeps drawing.
+// from one noise's settings: only what its function can take, so that switching to a
+// function without a configurable form keeps drawing. A fractal sum stops at the octave
+// whose cells would be narrower than MIN_CELL_PIXELS: finer octaves only alias, and a
+// ridged sum of many of them averages out to a flat grey.
 import { catalogue } from '../src/index.js';
+
+/** The narrowest cell, in target pixels, that an octave may have and still be drawn. */
+export const MIN_CELL_PIXELS = 2;
 
 /** The program's features: { configurable, metric, fractal }. */
 export function featuresOf({ variant, configurable, metric, fractal }) {
@@ -9,12 +14,22 @@ export function featuresOf({ variant, configurable, metric, fractal }) {
   return { configurable: tiled, metric: tiled ? metric : 'euclidean', fractal: fractal === 'none' ? null : fractal };
 }
 
-/** The draw parameters those features take. */
-export function featureParams(settings) {
-  const { configurable, fractal } = featuresOf(settings);
-  const period = [settings.periodX, settings.periodY, settings.periodZ].slice(0, (catalogue[settings.variant].dimension === 3) ? 3 : 2);
+/**
+ * The octaves of the noise's fractal sum that are drawn on a target of `pixelsPerUnit`
+ * pixels per noise unit: at most `octaves`, at least one.
+ */
+export function octavesDrawn({ octaves, lacunarity }, pixelsPerUnit) {
+  if (lacunarity <= 1) return octaves; // every octave has the first one's cells
+  const fitting = 1 + Math.floor(Math.log(pixelsPerUnit / MIN_CELL_PIXELS) / Math.log(lacunarity));
+  return Math.min(octaves, Math.max(1, fitting));
+}
+
+/** The draw parameters the noise's features take, on a target of `pixelsPerUnit` pixels per noise unit. */
+export function featureParams(noise, pixelsPerUnit) {
+  const { configurable, fractal } = featuresOf(noise);
+  const period = [noise.periodX, noise.periodY, noise.periodZ].slice(0, catalogue[noise.variant].dimension);
   return {
-    ...(configurable ? { period, seed: settings.seed } : {}),
-    ...(fractal ? { octaves: settings.octaves, lacunarity: settings.lacunarity, gain: settings.gain } : {}),
+    ...(configurable ? { period, seed: noise.seed } : {}),
+    ...(fractal ? { octaves: octavesDrawn(noise, pixelsPerUnit), lacunarity: noise.lacunarity, gain: noise.gain } : {}),
   };
 }

@@ -1,28 +1,26 @@
 // The playground's settings: one plain object that the controls edit, the view draws and
-// the URL hash stores. Choices come from the library's tables, so new functions, outputs
-// and ramps appear here by themselves.
+// the URL hash stores. Two noises are in it: A at the top level, and B (settings.b), which
+// the split and difference views draw beside or against A. Choices come from the
+// library's tables, so new functions, outputs and ramps appear here by themselves.
 import { fractals, metrics, outputs, outputsOf, ramps, catalogue, limits as libraryLimits, defaults as libraryDefaults } from '../src/index.js';
 
 /** The functions the panel offers: every catalogue function but the configurable counterparts, which the tiling folder reaches. */
 export const drawable = Object.keys(catalogue).filter((name) => catalogue[name].role !== 'configurable');
 
-const range = ({ min, max }) => [min, max];
+/** The views: the noise A alone, A beside B, A minus B, and A as a lit height map. */
+export const modes = Object.freeze({ single: 'A', split: 'A | B', difference: 'A − B', height: 'height map of A' });
 
-/** The view a fresh page shows. */
-export const defaults = Object.freeze({
-  variant: 'cellular2D',
-  output: 'F1',
-  jitter: catalogue.cellular2D.defaultJitter,
-  cell: 48, // CSS pixels per noise unit (one cell)
-  x: 0, // noise coordinates of the canvas centre
-  y: 0,
-  z: 0,
-  play: false,
-  speed: 0.25, // z units per second while playing
-  ramp: 'viridis',
-  contrast: 1,
-  invert: false,
-  resolution: 1, // canvas pixels per device pixel
+/** The settings that make one noise: A's at the top level, B's in settings.b. */
+export const NOISE_KEYS = Object.freeze(['variant', 'output', 'jitter', 'configurable', 'metric', 'periodX', 'periodY', 'periodZ', 'seed', 'fractal', 'octaves', 'lacunarity', 'gain', 'warp']);
+
+/** The ramp an output starts with: a shaded output is lighting, and a colour ramp would make it false colour. */
+export const defaultRamp = (output) => (output === 'shaded' ? 'grey' : 'viridis');
+
+/** A noise of `variant` with every other noise setting at its default. */
+export const noiseDefaults = (variant) => ({
+  variant,
+  output: outputsOf(variant)[0],
+  jitter: catalogue[variant].defaultJitter,
   configurable: false, // cellular2D and cellular3D only: their tiling, seeded, metric form
   metric: 'euclidean',
   periodX: libraryDefaults.period, // the hash's own period: untiled
@@ -33,18 +31,37 @@ export const defaults = Object.freeze({
   octaves: libraryDefaults.octaves,
   lacunarity: libraryDefaults.lacunarity,
   gain: libraryDefaults.gain,
+  warp: 0, // domain warp, in noise units; 0: none
 });
 
-/** The allowed range of each number: [min, max]. */
-export const limits = Object.freeze({
+/** The view a fresh page shows. */
+export const defaults = Object.freeze({
+  ...noiseDefaults('cellular2D'),
+  cell: 48, // CSS pixels per noise unit (one cell)
+  x: 0, // noise coordinates of the canvas centre
+  y: 0,
+  z: 0,
+  play: false,
+  speed: 0.25, // z units per second while playing
+  ramp: defaultRamp('F1'),
+  contrast: 1,
+  invert: false,
+  normalise: false, // levels from the view's own lowest and highest value
+  resolution: 1, // canvas pixels per device pixel
+  mode: 'single',
+  split: 0.5, // where B starts, as a fraction of the width
+  yaw: 30, // height map: degrees about the vertical
+  pitch: 40, // degrees above the ground
+  relief: 0.3, // height of a levelled value of 1, as a fraction of the map's depth
+  // The classic fast counterpart of A's function.
+  b: Object.freeze(noiseDefaults('cellular2x2')),
+});
+
+const range = ({ min, max }) => [min, max];
+
+/** The allowed range [min, max] of each number of a noise. */
+export const noiseLimits = Object.freeze({
   jitter: range(libraryLimits.jitter),
-  cell: [4, 512],
-  x: [-1e6, 1e6],
-  y: [-1e6, 1e6],
-  z: [-1e6, 1e6],
-  speed: [-4, 4],
-  contrast: [0, 8],
-  resolution: [0.125, 2],
   periodX: range(libraryLimits.period),
   periodY: range(libraryLimits.period),
   periodZ: range(libraryLimits.period),
@@ -52,44 +69,62 @@ export const limits = Object.freeze({
   octaves: range(libraryLimits.octaves),
   lacunarity: [1, 4],
   gain: [0.05, 1.5],
+  warp: [0, 4],
+});
+
+/** The allowed range [min, max] of each number. */
+export const limits = Object.freeze({
+  ...noiseLimits,
+  cell: [4, 512],
+  x: [-1e6, 1e6],
+  y: [-1e6, 1e6],
+  z: [-1e6, 1e6],
+  speed: [-4, 4],
+  contrast: [0, 8],
+  resolution: [0.125, 2],
+  split: [0.05, 0.95],
+  yaw: [-180, 180],
+  pitch: [5, 89],
+  relief: [0, 1],
 });
 
 /** The numbers the renderer takes as integers. */
-const integers = ['periodX', 'periodY', 'periodZ', 'seed', 'octaves'];
+export const integers = Object.freeze(['periodX', 'periodY', 'periodZ', 'seed', 'octaves']);
 
-/** Brings every number of `settings` into its range, in place. */
+/** The choices of each setting that is one of a list, by the text the hash stores. */
+export const choices = Object.freeze({
+  variant: Object.fromEntries(drawable.map((name) => [name, name])),
+  output: outputs,
+  ramp: ramps,
+  metric: metrics,
+  fractal: { none: null, ...fractals },
+  mode: modes,
+});
+
+const clampNumbers = (object, table) => {
+  for (const [key, [min, max]] of Object.entries(table)) object[key] = Math.min(Math.max(Number(object[key]) || 0, min), max);
+  for (const key of integers) object[key] = Math.round(object[key]);
+};
+
+/** Brings every number of `settings` (and of its noise B) into its range, in place. */
 export function clampToLimits(settings) {
-  for (const [key, [min, max]] of Object.entries(limits)) settings[key] = Math.min(Math.max(Number(settings[key]) || 0, min), max);
-  for (const key of integers) settings[key] = Math.round(settings[key]);
+  clampNumbers(settings, limits);
+  clampNumbers(settings.b, noiseLimits);
 }
 
-const choices = { variant: Object.fromEntries(drawable.map((name) => [name, name])), output: outputs, ramp: ramps, metric: metrics, fractal: { none: null, ...fractals } };
+/** A fresh, editable copy of the defaults. */
+export const freshSettings = () => ({ ...defaults, b: { ...defaults.b } });
 
-/** The settings a hash such as "#variant=cellular3D&z=2" describes; what it lacks or gets wrong is left at the default. */
-export function settingsFromHash(hash) {
-  const settings = { ...defaults };
-  const given = new URLSearchParams(hash.replace(/^#/, ''));
-  const ignored = [];
-  for (const [key, text] of given) {
-    if (Object.hasOwn(choices, key) && Object.hasOwn(choices[key], text)) settings[key] = text;
-    else if (typeof defaults[key] === 'boolean' && (text === '0' || text === '1')) settings[key] = text === '1';
-    else if (Object.hasOwn(limits, key) && text.trim() !== '' && Number(text) >= limits[key][0] && Number(text) <= limits[key][1] && (!integers.includes(key) || Number.isInteger(Number(text)))) settings[key] = Number(text);
-    else ignored.push(key);
-  }
-  // A link that names another function but no jitter gets that function's own default.
-  if (!given.has('jitter')) settings.jitter = catalogue[settings.variant].defaultJitter;
-  if (!outputsOf(settings.variant).includes(settings.output)) {
-    if (given.has('output')) ignored.push('output');
-    settings.output = outputsOf(settings.variant)[0];
-  }
-  return { settings, ignored };
+/**
+ * Copies every setting of `source` into `target` in place, B's into target.b, so that
+ * whatever holds target and target.b (the control panel) sees the new values.
+ */
+export function assignSettings(target, source) {
+  const { b, ...rest } = source;
+  Object.assign(target, rest);
+  Object.assign(target.b, b);
+  return target;
 }
 
-/** The hash that stores `settings`; numbers are written so they read back exactly. */
-export function hashFromSettings(settings) {
-  const entries = Object.keys(defaults).map((key) => {
-    const value = settings[key];
-    return [key, typeof value === 'boolean' ? (value ? '1' : '0') : String(value)];
-  });
-  return '#' + new URLSearchParams(entries).toString();
-}
+/** The noise settings of A, as an object of their own (for copying into B). */
+export const noiseOf = (settings) => Object.fromEntries(NOISE_KEYS.map((key) => [key, settings[key]]));

@@ -1,6 +1,6 @@
-// The snippet panel: the GLSL that reproduces the current view, ready to paste, and a copy
-// button. The text comes from the library's viewSnippetSource, built from glsl/'s pieces.
-import { viewSnippetSource } from '../src/index.js';
+// The snippet panel: the GLSL that reproduces the current picture of noise A, ready to
+// paste, a copy button, and a line that says what it draws and what it leaves out.
+import { modes } from './settings.js';
 
 /** @param {HTMLElement} panel the #snippet section of index.html */
 export function createSnippetPanel(panel) {
@@ -25,14 +25,14 @@ export function createSnippetPanel(panel) {
     get open() {
       return !panel.hidden;
     },
-    toggle() {
-      panel.hidden = !panel.hidden;
+    set open(open) {
+      panel.hidden = !open;
     },
-    /** Shows the snippet of `view` (settings plus scale and offset) for a width × height target. */
-    update(view, width, height) {
-      const text = viewSnippetSource(view);
+    /** Shows `text`, the snippet of A's view on a width × height target, in view `mode`. */
+    update(text, width, height, mode) {
       if (code.textContent !== text) code.textContent = text;
-      note.textContent = `GLSL ES 3.00 fragment shader of this view on a ${width}×${height} pixel target: draw one full-screen triangle.`;
+      const alone = mode === 'single' ? '' : ` It draws A alone: the ${modes[mode]} view is the playground's, made of several draws.`;
+      note.textContent = `GLSL ES 3.00 fragment shader of this picture of A on a ${width}×${height} pixel target: draw one full-screen triangle.${alone}`;
     },
   };
 }

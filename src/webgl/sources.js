@@ -162,8 +162,12 @@ function checkOutput(variant, output) {
   }
 }
 
-/** The shortest GLSL float literal that reads back as the float32 `Math.fround(x)`. */
-function floatLiteral(x) {
+/**
+ * The shortest GLSL float literal that reads back as the float32 `Math.fround(x)`.
+ * @param {number} x
+ * @returns {string}
+ */
+export function floatLiteral(x) {
   const target = Math.fround(x);
   if (!Number.isFinite(target)) throw new CellularError(`a GLSL literal must be a finite float32, got ${x}`);
   let digits = 1;
