@@ -18,8 +18,8 @@ export const MAX_EXPORT_SIDE = 4096;
 /** About how long one strip may keep the GPU, in ms. */
 export const STRIP_MS = 50;
 
-/** The most pixels a strip holds: its targets stay a few MB. */
-const MAX_STRIP_PIXELS = 1 << 20;
+/** The most pixels a strip holds: its read-back (4 MB as floats) and its rows' encoding take the page a few ms. */
+const MAX_STRIP_PIXELS = 1 << 18;
 
 /** What each format holds. */
 export const EXPORT_FORMATS = Object.freeze({
@@ -38,7 +38,7 @@ export class ExportCancelled extends Error {
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
 /** PNG rows, top first, from a strip's RGBA pixels (bottom row first). */
-function pngRows(pixels, width, rows, format) {
+export function pngRows(pixels, width, rows, format) {
   const stride = rowBytes(width, format);
   const bytes = new Uint8Array(stride * rows);
   const view = new DataView(bytes.buffer);

@@ -10,7 +10,7 @@ const share = (part, whole) => `${((100 * part) / whole).toFixed(part === 0 || p
  * The analysis summary of a view: the values it shows and their text.
  * @param {Float32Array[]} values one array per noise drawn (A, then B)
  * @param {string} mode
- * @returns {{ shown: Float32Array[], range: { low: number, high: number }, lines: string[] }}
+ * @returns {{ shown: Float32Array[], range: { low: number, high: number }, lines: string[], logScale: boolean }}
  *   shown: the values whose histograms are drawn; range: of all values shown
  */
 export function summarise(values, mode) {
@@ -24,12 +24,14 @@ export function summarise(values, mode) {
     return {
       shown: [d],
       range: { low: s.low, high: s.high },
+      logScale: true,
       lines: [`A − B: differs at ${differing.toLocaleString('en')} of ${d.length.toLocaleString('en')} samples (${share(differing, d.length)}) · largest |A − B| ${number(largest)}`, describe('A − B', d)],
     };
   }
   const stats = values.map(statistics);
   return {
     shown: values,
+    logScale: false,
     range: { low: Math.min(...stats.map((s) => s.low)), high: Math.max(...stats.map((s) => s.high)) },
     lines: values.map((v, n) => describe(values.length > 1 ? 'AB'[n] : 'values', v)),
   };
@@ -62,19 +64,21 @@ export function createHistogramPanel(canvas, text) {
       const height = Math.round(canvas.clientHeight * ratio);
       if (canvas.width !== width || canvas.height !== height) Object.assign(canvas, { width, height });
       context.clearRect(0, 0, width, height);
-      const tallest = Math.max(1, ...histograms.flatMap((h) => h.counts));
+      // A − B is mostly 0: a log scale keeps its rare differences visible beside that peak.
+      const scale = summary.logScale ? (count) => Math.log1p(count) : (count) => count;
+      const tallest = Math.max(1, ...histograms.flatMap((h) => h.counts.map(scale)));
       histograms.forEach((h, n) => {
         const bar = width / BINS;
         context.fillStyle = COLOURS[n];
         context.strokeStyle = COLOURS[n];
         h.counts.forEach((count, bin) => {
-          const tall = (count / tallest) * (height - 2);
+          const tall = (scale(count) / tallest) * (height - 2);
           // A is filled, B outlined over it, so both stay readable.
           if (n === 0) context.fillRect(bin * bar, height - tall, Math.max(1, bar - 1), tall);
           else context.strokeRect(bin * bar + 0.5, height - tall + 0.5, Math.max(1, bar - 2), tall);
         });
       });
-      text.textContent = [...summary.lines, `histogram over the ramp, ${number(levels.low)} to ${number(levels.high)}`, ...outside.filter(Boolean)].join('\n');
+      text.textContent = [...summary.lines, `histogram over the ramp, ${number(levels.low)} to ${number(levels.high)}${summary.logScale ? ', log scale' : ''}`, ...outside.filter(Boolean)].join('\n');
       return histograms;
     },
   };

@@ -52,7 +52,7 @@ export const defaults = Object.freeze({
   split: 0.5, // where B starts, as a fraction of the width
   yaw: 30, // height map: degrees about the vertical
   pitch: 40, // degrees above the ground
-  relief: 0.3, // height of a levelled value of 1, as a fraction of the map's depth
+  relief: 0.15, // height of a levelled value of 1, as a fraction of the map's depth
   // The classic fast counterpart of A's function.
   b: Object.freeze(noiseDefaults('cellular2x2')),
 });
