@@ -19,7 +19,7 @@ import { createMotion } from './motion.js';
 import { createNotice } from './notice.js';
 import { readoutText } from './readouts.js';
 import { createScene } from './scene.js';
-import { assignSettings, clampToLimits, defaults, freshSettings, limits } from './settings.js';
+import { assignSettings, clampToLimits, defaultRamp, defaults, freshSettings, limits } from './settings.js';
 import { runShortcut } from './shortcuts.js';
 import { createSnippetPanel } from './snippet-panel.js';
 import { viewSnippet } from './snippet-source.js';
@@ -94,8 +94,12 @@ function start(gl) {
 
   const pixelsPerCss = () => devicePixelRatio * settings.resolution;
 
+  let shownOutput = settings.output;
   const changed = () => {
     clampToLimits(settings); // typed numbers may fall outside; the hash would not take them back
+    // A's output picks its ramp where the ramp was the old output's default: shaded is lighting, in grey.
+    if (settings.output !== shownOutput && settings.ramp === defaultRamp(shownOutput)) settings.ramp = defaultRamp(settings.output);
+    shownOutput = settings.output;
     changedSince = true;
     controls.refresh();
     toolbar.refresh();
@@ -115,6 +119,7 @@ function start(gl) {
   const resetAll = () => {
     history.pushState(null, '', hashFromSettings(freshSettings())); // Back returns to the view before
     assignSettings(settings, freshSettings());
+    shownOutput = settings.output;
     notice.show("Every setting is back at its default; the browser's Back button brings the view before back.", 6000);
     changed();
   };
@@ -201,6 +206,7 @@ function start(gl) {
     if (location.hash === hashFromSettings(settings)) return;
     const { settings: next, error } = settingsFromHash(location.hash, settings);
     assignSettings(settings, next);
+    shownOutput = settings.output; // the link's ramp is its own
     if (error) notice.show(error.message);
     history.replaceState(null, '', hashFromSettings(settings));
     changed();
@@ -223,6 +229,7 @@ function start(gl) {
   });
 
   const attach = () => {
+    gl.getExtension('EXT_color_buffer_float'); // a restored context has its extensions off again
     timer.attach(gl);
     const info = gl.getExtension('WEBGL_debug_renderer_info');
     renderer = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
@@ -250,6 +257,9 @@ function start(gl) {
     },
     get analysis() {
       return lastAnalysis;
+    },
+    get levels() {
+      return levelsOf(settings, range);
     },
   };
   requestAnimationFrame(function frame(now) {

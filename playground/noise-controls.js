@@ -4,7 +4,7 @@
 // takes pointer events off a disabled control).
 import { catalogue, fractals, metrics, outputsOf } from '../src/index.js';
 import { inactiveReason } from './in-use.js';
-import { defaultRamp, drawable, noiseLimits } from './settings.js';
+import { drawable, noiseLimits } from './settings.js';
 import { functionMeaning, outputMeanings, settingMeanings } from './tooltips.js';
 
 /** A line of text in a lil-gui folder, above its controls. */
@@ -41,17 +41,10 @@ export function addNoiseControls(settings, noise, { main, parent, titles, prefix
   });
   titled(variant, functionMeaning);
   const output = add(main, 'output', 'output', outputsOf(noise.variant));
-  let shownOutput = noise.output;
-  output.onChange((next) => {
-    // A's output picks the ramp's default where the ramp was the old output's default.
-    if (!prefix && settings.ramp === defaultRamp(shownOutput)) settings.ramp = defaultRamp(next);
-    shownOutput = next;
-  });
   const listOutputs = () => {
     if (!outputsOf(noise.variant).includes(noise.output)) noise.output = outputsOf(noise.variant)[0];
     output.options(outputsOf(noise.variant));
     titled(output, (name) => outputMeanings[name]);
-    shownOutput = noise.output;
   };
   listOutputs();
   number(main, 'jitter', 'jitter', 0.01);
