@@ -707,6 +707,19 @@ describe('layout', () => {
   const box = (page, selector) => page.locator(selector).boundingBox();
   const inside = (b, width, height) => b && b.x >= 0 && b.y >= 0 && b.x + b.width <= width && b.y + b.height <= height;
   const overlap = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+  /** The largest difference, at CSS points `points`, between the screenshot `png` and the canvas's own pixels there. */
+  const shownAsDrawn = async (page, png, points) => {
+    const shot = PNG.sync.read(png);
+    const picture = await canvasPixels(page);
+    const ratio = picture.width / (await page.evaluate(() => innerWidth));
+    let worst = 0;
+    for (const [x, y] of points) {
+      const s = 4 * (Math.round(y * ratio) * shot.width + Math.round(x * ratio));
+      const c = 4 * ((picture.height - 1 - Math.round(y * ratio)) * picture.width + Math.round(x * ratio));
+      for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(shot.data[s + k] - picture.data[c + k]));
+    }
+    return worst;
+  };
 
   test('at 1280×800 the main actions are in view without scrolling, beside the readouts and the panel', async () => {
     const { page, close } = await open('', { width: 1280, height: 800 });
@@ -714,7 +727,11 @@ describe('layout', () => {
     await page.getByRole('button', { name: 'Export', exact: true }).click();
     expect(inside(await box(page, '#export-start'), 1280, 800)).toBe(true);
     expect(overlap(await box(page, '#readouts'), await box(page, '.lil-gui.lil-root'))).toBe(false);
-    await page.screenshot({ path: join(output, 'playground-1280x800.png') });
+    await page.getByRole('button', { name: 'Close' }).click();
+    const shot = await page.screenshot({ path: join(output, 'playground-1280x800.png') });
+    // Below the panel the picture shows, as drawn (an opaque panel once left it unpainted there).
+    const panel = await box(page, '.lil-gui.lil-root');
+    expect(await shownAsDrawn(page, shot, [[panel.x + panel.width / 2, panel.y + panel.height + 40], [panel.x + 20, 790]])).toBeLessThanOrEqual(TOLERANCE);
     await close();
   }, 30_000);
 
@@ -729,15 +746,19 @@ describe('layout', () => {
     expect(panel.width).toBeGreaterThan(380);
     expect(overlap(panel, readouts), `panel ${JSON.stringify(panel)}, readouts ${JSON.stringify(readouts)}`).toBe(false);
     expect(overlap(panel, await box(page, '#toolbar'))).toBe(false);
-    await page.screenshot({ path: join(output, 'playground-phone-panel.png') });
+    const shot = await page.screenshot({ path: join(output, 'playground-phone-panel.png') });
+    // Between the readouts and the open panel, the picture shows as drawn.
+    const gap = (readouts.y + readouts.height + panel.y) / 2;
+    expect(await shownAsDrawn(page, shot, [[50, gap], [200, gap], [340, gap]])).toBeLessThanOrEqual(TOLERANCE);
     await page.locator('.lil-gui.lil-root > .lil-title').click();
     await page.getByRole('button', { name: 'GLSL' }).click();
     const code = page.locator('#snippet-code');
     await code.filter({ hasText: 'void main' }).waitFor();
     expect(await page.locator('#snippet').evaluate((element) => getComputedStyle(element).backgroundColor)).toMatch(/^rgb\(\d+, \d+, \d+\)$/); // no alpha: opaque
-    const scroll = await code.evaluate((element) => ({ overflow: getComputedStyle(element).overflow, scrollHeight: element.scrollHeight, clientHeight: element.clientHeight }));
+    const scroll = await code.evaluate((element) => ({ overflow: getComputedStyle(element).overflow, scrollHeight: element.scrollHeight, clientHeight: element.clientHeight, scrollWidth: element.scrollWidth, clientWidth: element.clientWidth }));
     expect(scroll.overflow).toBe('auto');
     expect(scroll.scrollHeight).toBeGreaterThan(scroll.clientHeight);
+    expect(scroll.scrollWidth, 'no code line runs off the screen').toBeLessThanOrEqual(scroll.clientWidth);
     expect(inside(await box(page, '#snippet-copy'), 390, 844)).toBe(true);
     await page.screenshot({ path: join(output, 'playground-phone-snippet.png') });
     await close();
@@ -800,7 +821,7 @@ test('the playground, the three.js example and the README page link to each othe
   await context.close();
 }, 30_000);
 
-test("takes the README's screenshots", async () => {
+test('takes the README screenshots', async () => {
   const shots = [
     ['playground.png', '#variant=cellular2x2&output=F2-F1&jitter=0.8&cell=64&x=3.2&y=1.7&ramp=magma&contrast=1.3&mode=split&split=0.5&b.variant=cellular2D&b.output=F2-F1&b.jitter=0.8'],
     ['playground-height-map.png', '#variant=cellular3D&output=F1&cell=90&z=0.8&ramp=viridis&fractal=fbm&octaves=3&normalise=1&mode=height&yaw=25&pitch=38&relief=0.15'],
@@ -808,10 +829,6 @@ test("takes the README's screenshots", async () => {
   for (const [name, hash] of shots) {
     const { page, close } = await open(hash, { width: 1100, height: 640 });
     await analysed(page);
-    if (name === 'playground.png') {
-      await page.getByRole('button', { name: 'GLSL' }).click();
-      await page.locator('#snippet-code').filter({ hasText: 'void main' }).waitFor();
-    }
     const png = await page.screenshot();
     expect(PNG.sync.read(png).width).toBe(1100);
     writeFileSync(join(output, name), png);
