@@ -4,8 +4,11 @@
 // "Idle" is a 1-pixel clear read back: Chromium's finish() does not wait for the GPU (a
 // program compiled on its warm-up draw still landed in the next timing). Compiling is not in
 // it: ANGLE compiles on a program's first draw, so the caller draws each new program once,
-// untimed, before timing it. Samples are kept per key (the programs, octaves and size being
-// drawn), so a figure never outlives what it measured, and the readout shows their mean.
+// untimed, before timing it; and the first timed draw of each key is dropped too, since with
+// the timer query on SwiftShader it still carried part of the compile (182 ms against a
+// steady 40 for a 4-octave fBm). Samples are kept per key (the programs, octaves and size
+// being drawn), so a figure never outlives what it measured, and the readout shows their
+// median: on a shared machine one stalled frame would pull a mean far off.
 
 import { createTarget } from './targets.js';
 
@@ -15,7 +18,7 @@ export const WANTED_SAMPLES = 5;
 /** How much drawing time, in ms, standing still may spend on gathering them. */
 export const STILL_BUDGET_MS = 3000;
 
-/** The most samples a mean is taken over: the latest ones. */
+/** The most samples the median is taken over: the latest ones. */
 export const KEPT_SAMPLES = 10;
 
 export const TIMER_EXTENSION = 'EXT_disjoint_timer_query_webgl2';
@@ -24,7 +27,7 @@ export function createDrawTimer() {
   let gl = null;
   let ext = null;
   let pending = []; // [{ query, key }] timer queries not yet read
-  let current = null; // { key, samples, times: [] }
+  let current = null; // { key, samples, times: [], dropped: false }
   let sink = null; // a 1×1 target whose read-back waits for everything queued before it
 
   /** Waits until the GPU has done every command given so far. */
@@ -58,7 +61,7 @@ export function createDrawTimer() {
      *   last one wrote (the wall clock reads a pixel of it)
      */
     time(key, samples, draw) {
-      if (current?.key !== key) current = { key, samples, times: [] };
+      if (current?.key !== key) current = { key, samples, times: [], dropped: false };
       if (ext) {
         const query = gl.createQuery();
         gl.beginQuery(ext.TIME_ELAPSED_EXT, query);
@@ -76,9 +79,13 @@ export function createDrawTimer() {
       this.record(key, performance.now() - start);
     },
 
-    /** Adds one timing of `key`, in ms. */
+    /** Adds one timing of `key`, in ms; the first of each key is dropped. */
     record(key, ms) {
       if (current?.key !== key) return;
+      if (!current.dropped) {
+        current.dropped = true;
+        return;
+      }
       current.times.push(ms);
       if (current.times.length > KEPT_SAMPLES) current.times.shift();
     },
@@ -103,14 +110,18 @@ export function createDrawTimer() {
       if (current?.key !== key) return true;
       const inFlight = pending.filter((p) => p.key === key).length;
       const spent = current.times.reduce((sum, t) => sum + t, 0);
-      return current.times.length + inFlight < WANTED_SAMPLES && spent < STILL_BUDGET_MS && inFlight < 2;
+      const coming = current.times.length + inFlight - (current.dropped ? 0 : 1); // the first in flight is dropped
+      return coming < WANTED_SAMPLES && spent < STILL_BUDGET_MS && inFlight < 2;
     },
 
-    /** The figure of `key`: { mean, low, high, count, samples, times } in ms, or null while there is no sample. */
+    /** The figure of `key`: { median, low, high, count, samples, times } in ms, or null while there is no sample. */
     result(key) {
       if (current?.key !== key || current.times.length === 0) return null;
       const { times, samples } = current;
-      return { mean: times.reduce((sum, t) => sum + t, 0) / times.length, low: Math.min(...times), high: Math.max(...times), count: times.length, samples, times: [...times] };
+      const sorted = [...times].sort((a, b) => a - b);
+      const middle = sorted.length >> 1;
+      const median = sorted.length % 2 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
+      return { median, low: sorted[0], high: sorted.at(-1), count: times.length, samples, times: [...times] };
     },
   };
 }

@@ -3,7 +3,7 @@
 // height map from them (cheap: a change of colour, levels or split redraws only that), and
 // now and then the analysis grid behind the value-range readout.
 import { catalogue, CellularError } from '../src/index.js';
-import { summarise, createHistogramPanel } from './histogram-panel.js';
+import { createHistogramPanel, summarise } from './histogram-panel.js';
 import { createControls } from './controls.js';
 import { createDrawTimer } from './draw-timer.js';
 import { EXPORT_FORMATS, ExportCancelled, startExport } from './export-job.js';
@@ -38,7 +38,7 @@ const TURN_PER_PIXEL = 0.4;
 const canvas = document.querySelector('#view');
 const message = document.querySelector('#message');
 const state = (name, text = '') => {
-  document.documentElement.dataset.state = name; // for the browser tests: ready, lost, failed or no-webgl2
+  document.documentElement.dataset.state = name; // for the browser tests: ready, lost, failed, no-webgl2 or no-float-targets
   message.textContent = text;
   message.hidden = !text;
 };
@@ -59,7 +59,7 @@ const gl = canvas.getContext('webgl2', { preserveDrawingBuffer: true, antialias:
 if (!gl) {
   state('no-webgl2', 'This playground needs WebGL2, and this browser offers none here. Try a current Chrome, Edge, Firefox or Safari, with hardware acceleration turned on.');
 } else if (!rendersFloats(gl)) {
-  state('no-webgl2', "This playground keeps the noise's values in float textures, and this browser's WebGL2 cannot draw into them (EXT_color_buffer_float is missing). Try a current desktop browser.");
+  state('no-float-targets', "This playground keeps the noise's values in float textures, and this browser's WebGL2 cannot draw into them (EXT_color_buffer_float is missing). Try a current desktop browser.");
 } else {
   start(gl);
 }
@@ -84,7 +84,7 @@ function start(gl) {
   let drawnNoise = null; // what the fields hold: the plan's key and uniforms
   let drawnPicture = null;
   let pictureDue = true;
-  let analysis = null; // an analysis in flight: { job, noise, hash }
+  let analysis = null; // an analysis in flight: { job, noise, hash, mode }
   let analysedNoise = null;
   let range = null; // what the last analysis measured
   let lastAnalysisAt = -Infinity;
@@ -141,7 +141,7 @@ function start(gl) {
       pixelsPerCss: pixelsPerCss(),
       canvasWidth: canvas.width,
       levels: levelsOf(settings, range),
-      msPerSample: timing ? timing.mean / timing.samples : null,
+      msPerSample: timing ? timing.median / timing.samples : null,
       text: { Software: 'webgl-cellular playground', Comment: `webgl-cellular playground view ${hashFromSettings(settings)}` },
       onProgress,
     });
@@ -302,7 +302,7 @@ function start(gl) {
     if (analysis) {
       const values = analysis.job.poll();
       if (values) {
-        const summary = summarise(values, settings.mode);
+        const summary = summarise(values, analysis.mode); // the view it measured, which may have changed since
         range = summary.range;
         analysedNoise = analysis.noise;
         const histograms = histogram.show(summary, levelsOf(settings, range));
@@ -312,7 +312,7 @@ function start(gl) {
         pictureDue = true;
       }
     } else if (analysedNoise !== drawnNoise && now - lastAnalysisAt >= ANALYSIS_INTERVAL) {
-      analysis = { job: scene.analyse(plan, settings), noise: drawnNoise, hash: hashFromSettings(settings) };
+      analysis = { job: scene.analyse(plan, settings), noise: drawnNoise, hash: hashFromSettings(settings), mode: settings.mode };
       lastAnalysisAt = now;
     }
 

@@ -14,7 +14,7 @@ export const TIMERS = {
 
 /**
  * @param {{ renderer: string, width: number, height: number, frameMs: number | null, method: string,
- *   timing: { mean: number, low: number, high: number, count: number, samples: number } | null,
+ *   timing: { median: number, low: number, high: number, count: number, samples: number } | null,
  *   drawing: string, octaves: string[] }} state drawing: what is drawn, for "measuring …";
  *   octaves: a note per fractal sum that drew fewer octaves than asked
  * @returns {string}
@@ -22,7 +22,7 @@ export const TIMERS = {
 export function readoutText({ renderer, width, height, frameMs, method, timing, drawing, octaves }) {
   const frame = frameMs === null ? 'still (draws on change)' : `${formatMs(frameMs)} ms (${(1000 / frameMs).toFixed(1)} fps)`;
   const draw = timing
-    ? `draw ${formatMs(timing.mean)} ms (mean of ${timing.count}${timing.count > 1 ? `, ${formatMs(timing.low)} to ${formatMs(timing.high)}` : ''}) → ${(timing.samples / timing.mean / 1e3).toFixed(1)} M samples/s`
+    ? `draw ${formatMs(timing.median)} ms (median of ${timing.count}${timing.count > 1 ? `, ${formatMs(timing.low)} to ${formatMs(timing.high)}` : ''}) → ${(timing.samples / timing.median / 1e3).toFixed(1)} M samples/s`
     : `draw: timing ${drawing}…`;
   return [
     `WebGL2 · ${renderer}`,

@@ -1,6 +1,6 @@
 // The draw timer, the frame clock and the readout text, against a small stand-in for a
-// context whose timer query reports a known time: the figure is the mean of the frames'
-// draws, belongs to what it measured, and a slow frame reads as slow, not as still.
+// context whose timer query reports a known time: the figure is the median of the frames'
+// draws but the first, belongs to what it measured, and a slow frame reads as slow, not as still.
 import { expect, test } from 'vitest';
 import { createDrawTimer, KEPT_SAMPLES, STILL_BUDGET_MS, TIMER_EXTENSION, WANTED_SAMPLES } from '../playground/draw-timer.js';
 import { createFrameClock } from '../playground/frame-clock.js';
@@ -44,34 +44,38 @@ function fakeContext({ timer = true, nanoseconds = [], disjoint = false } = {}) 
 
 const target = { framebuffer: {}, readType: 5 };
 
-test('with a timer query: the GPU time of the draws, the mean over the frames once their results are in', () => {
-  const gl = fakeContext({ nanoseconds: [2e6, 4e6, 3e6] });
+test('with a timer query: the GPU time of the draws, the median over the frames but the first, once their results are in', () => {
+  // The first, 40 ms, still holds part of a compile; the others are steady, one of them stalled.
+  const gl = fakeContext({ nanoseconds: [40e6, 2e6, 4e6, 3e6, 9e6, 2.5e6] });
   const timer = createDrawTimer();
   timer.attach(gl);
   expect(timer.method).toBe('timer query');
-  for (let frame = 0; frame < 3; frame++) timer.time('view', 1000 * 500, () => (gl.calls.push(['draw']), target));
+  for (let frame = 0; frame < 6; frame++) timer.time('view', 1000 * 500, () => (gl.calls.push(['draw']), target));
   expect(gl.calls.slice(0, 3)).toEqual([['begin', TIMER.TIME_ELAPSED_EXT], ['draw'], ['end', TIMER.TIME_ELAPSED_EXT]]);
   expect(timer.result('view')).toBe(null); // nothing read yet
   timer.poll();
-  expect(timer.result('view')).toEqual({ mean: 3, low: 2, high: 4, count: 3, samples: 500_000, times: [2, 4, 3] });
+  expect(timer.result('view')).toEqual({ median: 3, low: 2, high: 9, count: 5, samples: 500_000, times: [2, 4, 3, 9, 2.5] });
   const text = readoutText({ renderer: 'Test GPU', width: 1000, height: 500, frameMs: null, method: timer.method, timing: timer.result('view'), drawing: 'cellular2D F1', octaves: [] });
-  expect(text).toBe(`WebGL2 · Test GPU\n1000×500 px · frame still (draws on change)\ndraw 3.00 ms (mean of 3, 2.00 to 4.00) → ${(500_000 / 3 / 1e3).toFixed(1)} M samples/s\ntimer: ${TIMERS['timer query']}; compiling not counted`);
+  expect(text).toBe(`WebGL2 · Test GPU\n1000×500 px · frame still (draws on change)\ndraw 3.00 ms (median of 5, 2.00 to 9.00) → ${(500_000 / 3 / 1e3).toFixed(1)} M samples/s\ntimer: ${TIMERS['timer query']}; compiling not counted`);
 });
 
 test('a figure belongs to what it measured: another key starts afresh, and late results of the old one are dropped', () => {
-  const gl = fakeContext({ nanoseconds: [5e6, 1e6] });
+  const gl = fakeContext({ nanoseconds: [5e6, 6e6, 1e6, 2e6] });
   const timer = createDrawTimer();
   timer.attach(gl);
   timer.time('cellular2D', 100, () => target);
+  timer.time('cellular2D', 100, () => target);
+  timer.time('cellular2DGrad', 100, () => target);
   timer.time('cellular2DGrad', 100, () => target);
   timer.poll();
   expect(timer.result('cellular2D')).toBe(null);
-  expect(timer.result('cellular2DGrad').times).toEqual([1]);
+  expect(timer.result('cellular2DGrad').times).toEqual([2]);
 });
 
 test('a disjoint timing is dropped, not shown', () => {
   const timer = createDrawTimer();
-  timer.attach(fakeContext({ nanoseconds: [1e6], disjoint: true }));
+  timer.attach(fakeContext({ nanoseconds: [1e6, 1e6], disjoint: true }));
+  timer.time('view', 100, () => target);
   timer.time('view', 100, () => target);
   timer.poll();
   expect(timer.result('view')).toBe(null);
@@ -84,6 +88,8 @@ test('without a timer query: an idle GPU first (a cleared pixel read back), then
   expect(timer.method).toBe('wall clock');
   timer.time('view', 100, () => (gl.calls.push(['draw']), target));
   expect(gl.calls).toEqual([['clear'], ['readPixels'], ['draw'], ['readPixels']]);
+  expect(timer.result('view')).toBe(null); // the first is dropped
+  timer.time('view', 100, () => target);
   expect(timer.result('view').count).toBe(1);
 });
 
@@ -91,18 +97,19 @@ test('standing still, the view draws again until it has WANTED_SAMPLES or has sp
   const timer = createDrawTimer();
   timer.attach(fakeContext({ timer: false }));
   expect(timer.wantsMore('view')).toBe(true);
-  for (let n = 0; n < WANTED_SAMPLES; n++) {
+  for (let n = 0; n < WANTED_SAMPLES + 1; n++) {
     expect(timer.wantsMore('view')).toBe(true);
     timer.time('view', 100, () => target);
   }
   expect(timer.wantsMore('view')).toBe(false);
+  expect(timer.result('view').count).toBe(WANTED_SAMPLES);
   // A slow draw: the budget ends it early.
   timer.time('slow', 100, () => target);
   timer.record('slow', STILL_BUDGET_MS);
   expect(timer.wantsMore('slow')).toBe(false);
-  // The mean is over the latest KEPT_SAMPLES.
+  // The median is over the latest KEPT_SAMPLES.
   for (let n = 0; n < KEPT_SAMPLES + 5; n++) timer.record('slow', 10);
-  expect(timer.result('slow')).toMatchObject({ mean: 10, count: KEPT_SAMPLES });
+  expect(timer.result('slow')).toMatchObject({ median: 10, count: KEPT_SAMPLES });
 });
 
 test('frame time: the mean interval of frames that drew one after another, however long; still once a frame draws nothing', () => {

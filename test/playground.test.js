@@ -113,8 +113,8 @@ describe('the draw-time readout', () => {
     const { times } = await page.evaluate(() => window.cellularPlayground.timing);
     expect(text, text).not.toMatch(/still/);
     const frame = Number(/frame ([\d.]+) ms/.exec(text)[1]);
-    const draw = Number(/draw ([\d.]+) ms \(mean of/.exec(text)[1]);
-    // The mean includes the known BUSY ms of each draw and little else (not two draws, not a compile).
+    const draw = Number(/draw ([\d.]+) ms \(median of/.exec(text)[1]);
+    // The median includes the known BUSY ms of each draw and little else (not two draws, not a compile).
     expect(draw, text).toBeGreaterThanOrEqual(BUSY);
     expect(draw, text).toBeLessThan(2 * BUSY);
     expect(Math.min(...times), text).toBeGreaterThanOrEqual(BUSY);
@@ -165,10 +165,10 @@ describe('the draw-time readout', () => {
       await page.waitForFunction(() => window.cellularPlayground.timing?.count >= 3, null, { timeout: 60_000 });
       const text = await readout(page);
       expect(text).toMatch(/timer: EXT_disjoint_timer_query_webgl2 \(GPU time\); compiling not counted/);
-      const { mean, samples } = await page.evaluate(() => window.cellularPlayground.timing);
+      const { median, samples } = await page.evaluate(() => window.cellularPlayground.timing);
       expect(samples).toBe(640 * 360);
-      expect(mean).toBeGreaterThan(0);
-      console.log(`cellular3D at 640×360 on ${text.split('\n')[0]}: GPU timer query ${mean.toFixed(2)} ms → ${(samples / mean / 1e3).toFixed(1)} M samples/s`);
+      expect(median).toBeGreaterThan(0);
+      console.log(`cellular3D at 640×360 on ${text.split('\n')[0]}: GPU timer query ${median.toFixed(2)} ms → ${(samples / median / 1e3).toFixed(1)} M samples/s`);
       expect(errors).toEqual([]);
       await close();
     } finally {
@@ -182,9 +182,9 @@ describe('the draw-time readout', () => {
     for (const variant of drawable) {
       await go(page, `#variant=${variant}&output=${outputsOf(variant)[0]}&cell=32&z=0.5`);
       await page.waitForFunction((hash) => location.hash === hash && window.cellularPlayground.timing?.count >= 3, await page.evaluate(() => location.hash), { timeout: 60_000 });
-      const { mean, samples, count } = await page.evaluate(() => window.cellularPlayground.timing);
-      expect(mean).toBeGreaterThan(0);
-      rows.push(`${variant.padEnd(24)} ${mean.toFixed(2).padStart(8)} ms ${(samples / mean / 1e3).toFixed(1).padStart(7)} M samples/s (mean of ${count})`);
+      const { median, samples, count } = await page.evaluate(() => window.cellularPlayground.timing);
+      expect(median).toBeGreaterThan(0);
+      rows.push(`${variant.padEnd(24)} ${median.toFixed(2).padStart(8)} ms ${(samples / median / 1e3).toFixed(1).padStart(7)} M samples/s (median of ${count})`);
     }
     console.log(`Readout throughput, 640×360 canvas, cells 32 px (${(await readout(page)).split('\n')[0]}; wall clock):\n${rows.join('\n')}`);
     expect(errors).toEqual([]);
