@@ -25,6 +25,7 @@ const gl = [
   'test/color-stage.test.js',
   'test/edge.test.js',
   'test/errors.test.js',
+  'test/exact-rings.test.js',
   'test/feature-options.test.js',
   'test/feature-snippet.test.js',
   'test/fractal.test.js',
@@ -36,9 +37,10 @@ const gl = [
   'test/outputs.test.js',
   'test/periodic.test.js',
   'test/renderer.test.js',
+  'test/snippet-forms.test.js',
 ];
 const browser = ['test/playground.test.js', 'test/three-example.test.js'];
-const pkg = ['test/package.test.js', 'test/cli.test.js'];
+const pkg = ['test/package.test.js', 'test/cli.test.js', 'test/readme-examples.test.js'];
 
 export default defineConfig({
   test: {

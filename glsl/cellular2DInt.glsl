@@ -8,11 +8,16 @@
 //
 // Returns vec2(F1, F2) over a 3x3 cell search, as cellular2D: the feature points lie within
 // jitter * 3/7 of their cell's centre, but at any of 2^24 positions per axis, not 7.
+// Accuracy: F1 is exact at every jitter: where F1 exceeds the bound of cellular-outside.glsl
+// (rare: README, Accuracy), the ring of cells two away is searched too. F2 can, rarely,
+// miss a point two cells away.
 // Precision: the pattern does not repeat within +-2^31 cells. Given as cell and fraction,
 // P keeps full float32 precision inside its cell at any cell index; the plain vec2 entry
 // point has fract(P)'s precision, and needs |P| < 2^31.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-outside.glsl"
+#include "cellular-pcg-point.glsl"
 #ifndef CELLULAR_2D_INT_GLSL
 #define CELLULAR_2D_INT_GLSL
 
@@ -37,7 +42,14 @@ vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter) {
   vec3 lo = min(left, middle);
   vec3 hi = max(left, middle);
   cellularKeepTwo(lo, hi, right);
-  return sqrt(cellularLowestTwo(lo, hi));
+  vec2 F = cellularLowestTwo(lo, hi);
+  // Rare: a point of the ring two cells away could be nearer than F1.
+  bool ring = sqrt(F.x) > cellularOutsideBlock(f - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(25, ring); n++) {
+    ivec2 c = ivec2(cellularBlockCell2D(n, 5)) - 2;
+    if (max(abs(c.x), abs(c.y)) == 2) cellularKeepLowest(F, cellular2DIntPoint(cell, f, c, jitter));
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2DInt(ivec2 cell, vec2 f) { return cellular2DInt(cell, f, 1.0); }

@@ -2,14 +2,16 @@
 // Points and hash: Stefan Gustavson, "Cellular noise in GLSL" (2011), MIT. Block choice and
 // bound: webgl-cellular. Written anew here.
 //
-//   vec2 cellular2x2Exact(vec2 P)                 jitter 7/12, the largest with exact F1
+//   vec2 cellular2x2Exact(vec2 P)                 jitter 7/12, the largest the 2x2 block alone holds F1 at
 //   vec2 cellular2x2Exact(vec2 P, float jitter)   jitter in [0, 1]
 //
 // Returns vec2(F1, F2) over the 4 cells whose centres surround P: cellular2D's feature points
 // (within jitter * 3/7 of each cell's centre), searched in the 2x2 block picked by the quadrant
-// of its cell that P lies in. Cost: 4 feature points, as cellular2x2.
-// Accuracy: F1 equals cellular2D's F1 for every jitter <= 7/12; F2 is approximate. Above 7/12
-// F1 can be wrong, rarely. Why: let r = jitter * 3/7 bound each point's offset per axis, and
+// of its cell that P lies in. Cost: 4 feature points, as cellular2x2, and one comparison.
+// Accuracy: F1 is exact at every jitter (it equals cellular2D's); F2 is approximate. Up to
+// 7/12 the block alone holds F1; above, where F1 exceeds the bound of cellular-outside.glsl,
+// the 12 cells around the block are searched too (README, Accuracy: how often). Why the
+// block holds F1 up to 7/12: let r = jitter * 3/7 bound each point's offset per axis, and
 // put the block's centres at 0 and 1 on each axis, so P is in [0, 1]^2. A cell outside the
 // block lies beyond it on some axis, say x <= -1; compare it with the block cell at x = 0 in
 // the row nearest P (|dy| = t <= 1/2). Its squared distance exceeds that block cell's by at
@@ -20,6 +22,8 @@
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-point2D.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2X2_EXACT_GLSL
 #define CELLULAR_2X2_EXACT_GLSL
 
@@ -36,7 +40,17 @@ vec2 cellular2x2Exact(vec2 P, float jitter) {
   vec4 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   vec4 dx = Pf.x - (i + 0.5) + jitter * ox;
   vec4 dy = Pf.y - (j + 0.5) + jitter * oy;
-  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+  vec2 F = cellularLowestTwo(dx * dx + dy * dy);
+  // Above 7/12, where a point of the ring around the block could be nearer than F1, search it.
+  bool ring = jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(Pf - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(16, ring); n++) {
+    vec2 at = cellularBlockCell2D(n, 4) - 1.0; // -1..2: the block is 0..1
+    if (ring && (min(at.x, at.y) < 0.0 || max(at.x, at.y) > 1.0)) {
+      vec2 d = cellular2DDelta(Pi, Pf, first + at, jitter);
+      cellularKeepLowest(F, d.x * d.x + d.y * d.y);
+    }
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2x2Exact(vec2 P) { return cellular2x2Exact(P, 7.0 / 12.0); }

@@ -6,12 +6,16 @@
 //   vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter)   f in [0, 1): P = cell + f
 //   vec2 cellular2x2ExactInt(vec2 P)  and  cellular2x2ExactInt(vec2 P, float jitter)
 //
-// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 equals cellular2DInt's
-// F1 for every jitter <= 7/12: its offsets lie within jitter * 3/7 of each cell's centre,
-// so cellular2x2Exact's argument holds as it stands. F2 is approximate.
+// Returns vec2(F1, F2) over the 4 cells whose centres surround P. F1 is exact at every
+// jitter (it equals cellular2DInt's): up to 7/12 the block alone holds it, since the offsets
+// lie within jitter * 3/7 of each cell's centre and cellular2x2Exact's argument holds as it
+// stands; above, the 12 cells around the block are searched where F1 exceeds the bound of
+// cellular-outside.glsl. F2 is approximate.
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-pcg-point.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2X2_EXACT_INT_GLSL
 #define CELLULAR_2X2_EXACT_INT_GLSL
 
@@ -28,7 +32,14 @@ vec2 cellular2x2ExactInt(ivec2 cell, vec2 f, float jitter) {
   vec4 oy = cellularPcgUnit(y) * (6.0 / 7.0) - (3.0 / 7.0);
   vec4 dx = f.x - (vec4(i) + 0.5) + jitter * ox;
   vec4 dy = f.y - (vec4(j) + 0.5) + jitter * oy;
-  return sqrt(cellularLowestTwo(dx * dx + dy * dy));
+  vec2 F = cellularLowestTwo(dx * dx + dy * dy);
+  // Above 7/12, where a point of the ring around the block could be nearer than F1, search it.
+  bool ring = jitter > 7.0 / 12.0 && sqrt(F.x) > cellularOutsideQuadrant(f - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(16, ring); n++) {
+    ivec2 at = ivec2(cellularBlockCell2D(n, 4)) - 1; // -1..2: the block is 0..1
+    if (min(at.x, at.y) < 0 || max(at.x, at.y) > 1) cellularKeepLowest(F, cellular2DIntPoint(cell, f, first + at, jitter));
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2x2ExactInt(ivec2 cell, vec2 f) { return cellular2x2ExactInt(cell, f, 7.0 / 12.0); }

@@ -6,12 +6,16 @@
 //   vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter)   f in [0, 1): P = cell + f
 //   vec2 cellular2x2x2ExactInt(vec3 P)  and  cellular2x2x2ExactInt(vec3 P, float jitter)
 //
-// Returns vec2(F1, F2) over the 8 cubes whose centres surround P. F1 equals cellular3DInt's
-// F1 for every jitter <= 42/107: its offsets lie within jitter * (3/7, 3/7, 5/12) of each
-// cube's centre, so cellular2x2x2Exact's argument holds as it stands. F2 is approximate.
+// Returns vec2(F1, F2) over the 8 cubes whose centres surround P. F1 is exact at every
+// jitter (it equals cellular3DInt's): up to 42/107 the block alone holds it, since the
+// offsets lie within jitter * (3/7, 3/7, 5/12) of each cube's centre and
+// cellular2x2x2Exact's argument holds as it stands; above, the 56 cubes around the block
+// are searched where F1 exceeds the bound of cellular-outside.glsl. F2 is approximate.
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-pcg-point.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2X2X2_EXACT_INT_GLSL
 #define CELLULAR_2X2X2_EXACT_INT_GLSL
 
@@ -39,7 +43,14 @@ vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter) {
   ivec4 j = first.y + ivec4(0, 0, 1, 1);
   vec4 near = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z, jitter);
   vec4 far = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z + 1, jitter);
-  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+  vec2 F = cellularLowestTwo(min(near, far), max(near, far));
+  // Above 42/107, where a point of the shell around the block could be nearer than F1, search it.
+  bool ring = jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(64, ring); n++) {
+    ivec3 at = ivec3(cellularBlockCell3D(n, 4)) - 1; // -1..2: the block is 0..1
+    if (min(min(at.x, at.y), at.z) < 0 || max(max(at.x, at.y), at.z) > 1) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, first + at, jitter));
+  }
+  return sqrt(F);
 }
 
 vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f) { return cellular2x2x2ExactInt(cell, f, 42.0 / 107.0); }

@@ -8,9 +8,14 @@
 //
 // Returns vec2(F1, F2) over a 3x3x3 cube search, as cellular3D: offsets from each cube's
 // centre within jitter * (3/7, 3/7, 5/12), at 2^24 positions per axis.
+// Accuracy: F1 is exact at every jitter: where F1 exceeds the bound of cellular-outside.glsl
+// (rare: README, Accuracy), the shell of cubes two away is searched too. F2 can, rarely,
+// miss a point two cubes away.
 // Precision: as cellular2DInt, no repeat within +-2^31 cells.
 #include "cellular-pcg.glsl"
 #include "cellular-sort.glsl"
+#include "cellular-outside.glsl"
+#include "cellular-pcg-point.glsl"
 #ifndef CELLULAR_3D_INT_GLSL
 #define CELLULAR_3D_INT_GLSL
 
@@ -43,7 +48,14 @@ vec2 cellular3DInt(ivec3 cell, vec3 f, float jitter) {
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, -1, 1, jitter));
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 0, 1, jitter));
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 1, 1, jitter));
-  return sqrt(cellularLowestTwo(lo, hi));
+  vec2 F = cellularLowestTwo(lo, hi);
+  // Rare: a point of the shell two cubes away could be nearer than F1.
+  bool ring = sqrt(F.x) > cellularOutsideBlock(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(125, ring); n++) {
+    ivec3 c = ivec3(cellularBlockCell3D(n, 5)) - 2;
+    if (max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2) cellularKeepLowest(F, cellular3DIntPoint(cell, Pc, c, jitter));
+  }
+  return sqrt(F);
 }
 
 vec2 cellular3DInt(ivec3 cell, vec3 f) { return cellular3DInt(cell, f, 1.0); }

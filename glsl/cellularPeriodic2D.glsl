@@ -20,15 +20,16 @@
 // [0, about 1.3]; Manhattan distances are up to sqrt(2) times larger, Chebyshev smaller.
 // Cost: cellular2D plus three permutations (the seed) and the wraps of P's indices
 // (README: measured).
-// Accuracy: Euclidean as cellular2D. Chebyshev F1 is exact: a point two cells away is more
-// than 1 + 1/14 away on one axis, the point of P's own cell at most 13/14 on each.
-// Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Accuracy: F1 is exact under every metric at every jitter: where F1 exceeds the bound of
+// cellular-outside.glsl (under Manhattan about 1 point in 170 at jitter 1, README), the ring
+// of cells two away is searched too. F2 can miss a point two cells away (README: how often).
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"
 #include "cellular-wrap.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_PERIODIC_2D_GLSL
 #define CELLULAR_PERIODIC_2D_GLSL
 
@@ -43,6 +44,16 @@ vec3 cellularPeriodic2DColumn(vec2 Pf, vec3 iy, float hx, float i, float jitter)
   return cellularMetric(dx, dy);
 }
 
+// The compared distance from Pf to the feature point of the cell at offset c: for the rare
+// ring beyond the block, with the operations of the columns above.
+float cellularPeriodic2DPoint(vec2 Pi, vec2 Pf, vec2 c, vec2 period, float seed, float jitter) {
+  float hx = cellularPermute(cellularPermute(cellularWrap(Pi.x + c.x, period.x)) + cellularWrap(seed, 17.0));
+  float h = cellularPermute(hx + cellularWrap(Pi.y + c.y, period.y));
+  float dx = Pf.x - (c.x + 0.5) + jitter * (fract(h * (1.0 / 7.0)) - (3.0 / 7.0));
+  float dy = Pf.y - (c.y + 0.5) + jitter * (cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
+  return cellularMetric(vec3(dx), vec3(dy)).x;
+}
+
 vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
   vec2 Pi = floor(P);
   vec2 Pf = fract(P);
@@ -55,7 +66,14 @@ vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
   vec3 lo = min(left, middle);
   vec3 hi = max(left, middle);
   cellularKeepTwo(lo, hi, right);
-  return cellularMetricDistance(cellularLowestTwo(lo, hi));
+  vec2 compared = cellularLowestTwo(lo, hi);
+  // Rare: a point of the ring two cells away could be nearer than F1 (cellular-outside.glsl).
+  bool ring = cellularMetricDistance(compared).x > cellularOutsideBlock(Pf - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(25, ring); n++) {
+    vec2 c = cellularBlockCell2D(n, 5) - 2.0;
+    if (ring && max(abs(c.x), abs(c.y)) == 2.0) cellularKeepLowest(compared, cellularPeriodic2DPoint(Pi, Pf, c, period, seed, jitter));
+  }
+  return cellularMetricDistance(compared);
 }
 
 vec2 cellularPeriodic2D(vec2 P, vec2 period) { return cellularPeriodic2D(P, period, 0.0, 1.0); }

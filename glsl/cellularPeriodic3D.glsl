@@ -16,14 +16,17 @@
 // Returns vec2(F1, F2) under the metric, from a 3x3x3 cell search. Euclidean F1 lies in
 // [0, about 1.5]; Manhattan distances are up to sqrt(3) times larger, Chebyshev smaller.
 // Cost: cellular3D plus three permutations (the seed) and the wraps of P's indices.
-// Accuracy: Euclidean as cellular3D. Chebyshev F1 is exact (as in cellularPeriodic2D).
-// Manhattan F1 and every F2 can miss a point two cells away (README: how often).
+// Accuracy: F1 is exact under every metric at every jitter: where F1 exceeds the bound of
+// cellular-outside.glsl (under Manhattan about 1 point in 17 at jitter 1, README), the shell
+// of cubes two away is searched too, and under Manhattan, whose F1 reaches 2.79, the shell
+// three away where F1 still exceeds the bound. F2 can miss a point two cells away.
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.glsl"
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"
 #include "cellular-wrap.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_PERIODIC_3D_GLSL
 #define CELLULAR_PERIODIC_3D_GLSL
 
@@ -39,6 +42,18 @@ vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float j, float k, float 
   vec3 dy = Pc.y - j + jitter * oy;
   vec3 dz = Pc.z - k + jitter * oz;
   return cellularMetric(dx, dy, dz);
+}
+
+// The compared distance from Pc to the feature point of the cube at offset c: for the rare
+// shells beyond the block, with the operations of the rows above.
+float cellularPeriodic3DPoint(vec3 Pi, vec3 Pc, vec3 c, vec3 period, float seed, float jitter) {
+  float hx = cellularPermute(cellularPermute(cellularWrap(Pi.x + c.x, period.x)) + cellularWrap(seed, 17.0));
+  float hxy = cellularPermute(hx + cellularWrap(Pi.y + c.y, period.y));
+  float h = cellularPermute(hxy + cellularWrap(Pi.z + c.z, period.z));
+  float dx = Pc.x - c.x + jitter * (fract(h * (1.0 / 7.0)) - (3.0 / 7.0));
+  float dy = Pc.y - c.y + jitter * (cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
+  float dz = Pc.z - c.z + jitter * (floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+  return cellularMetric(vec3(dx), vec3(dy), vec3(dz)).x;
 }
 
 vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
@@ -62,7 +77,22 @@ vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
   cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.z, -1.0, 1.0, jitter));
   cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.z, 0.0, 1.0, jitter));
   cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, 1.0, 1.0, jitter));
-  return cellularMetricDistance(cellularLowestTwo(lo, hi));
+  vec2 compared = cellularLowestTwo(lo, hi);
+  // Rare: a point of the shell two cubes away could be nearer than F1 (cellular-outside.glsl).
+  bool ring = cellularMetricDistance(compared).x > cellularOutsideBlock(Pc, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(125, ring); n++) {
+    vec3 c = cellularBlockCell3D(n, 5) - 2.0;
+    if (ring && max(max(abs(c.x), abs(c.y)), abs(c.z)) == 2.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
+  }
+#if CELLULAR_METRIC == CELLULAR_MANHATTAN
+  // Manhattan F1 can reach 3 * 13/14 = 2.79, past the shell three cubes away (2.07).
+  bool shell = ring && compared.x > cellularOutsideBlock(Pc, 1.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(343, shell); n++) {
+    vec3 c = cellularBlockCell3D(n, 7) - 3.0;
+    if (shell && max(max(abs(c.x), abs(c.y)), abs(c.z)) == 3.0) cellularKeepLowest(compared, cellularPeriodic3DPoint(Pi, Pc, c, period, seed, jitter));
+  }
+#endif
+  return cellularMetricDistance(compared);
 }
 
 vec2 cellularPeriodic3D(vec3 P, vec3 period) { return cellularPeriodic3D(P, period, 0.0, 1.0); }
