@@ -257,7 +257,8 @@ describe('comparing two noises', () => {
   }, 60_000);
 
   test('A − B: the difference against the CPU, and the count of samples that differ against the CPU\'s', async () => {
-    const { page, errors, close } = await open('#variant=cellular2x2Exact&jitter=1&output=F1&mode=difference&b.variant=cellular2DBruteForce&b.jitter=1&b.output=F1&cell=30&ramp=grey&contrast=4');
+    // F2 of the quadrant-picked 2×2 search against the brute force over the same points: wrong now and then at jitter 1.
+    const { page, errors, close } = await open('#variant=cellular2x2Exact&jitter=1&output=F2&mode=difference&b.variant=cellular2DBruteForce&b.jitter=1&b.output=F2&cell=30&ramp=grey&contrast=4');
     await analysed(page);
     const { points, max, summary, state } = await compareWithCPU(page);
     expect(points, summary).toBeGreaterThan(500);
@@ -279,10 +280,10 @@ describe('comparing two noises', () => {
     const onCpu = differences(a, b);
     const onGpu = differences(Float32Array.from(Object.values(values[0])), Float32Array.from(Object.values(values[1])));
     const text = await page.locator('#range-text').textContent();
-    expect(onCpu.differing, text).toBeGreaterThan(0); // cellular2x2Exact misses F1 at jitter 1
+    expect(onCpu.differing, text).toBeGreaterThan(0);
     expect(onGpu.differing, text).toBe(onCpu.differing);
     expect(text).toContain(`differs at ${onCpu.differing.toLocaleString('en')} of ${(width * height).toLocaleString('en')} samples`);
-    console.log(`A − B, cellular2x2Exact − cellular2DBruteForce F1 at jitter 1: ${onGpu.differing} of ${width * height} grid samples differ (CPU: ${onCpu.differing}); picture ${summary}`);
+    console.log(`A − B, cellular2x2Exact − cellular2DBruteForce F2 at jitter 1: ${onGpu.differing} of ${width * height} grid samples differ (CPU: ${onCpu.differing}); picture ${summary}`);
     expect(errors).toEqual([]);
     await close();
   }, 120_000);
