@@ -22,7 +22,7 @@ import { createScene } from './scene.js';
 import { assignSettings, clampToLimits, defaultRamp, defaults, freshSettings, limits } from './settings.js';
 import { runShortcut } from './shortcuts.js';
 import { createSnippetPanel } from './snippet-panel.js';
-import { viewSnippet } from './snippet-source.js';
+import { shadertoySnippet, viewSnippet } from './snippet-source.js';
 import { createSplitDivider } from './split-divider.js';
 import { createTarget } from './targets.js';
 import { createToolbar } from './toolbar.js';
@@ -325,7 +325,10 @@ function start(gl) {
       // What the canvas shows, for the browser tests; normalised, only once the levels are this view's own.
       const final = !settings.normalise || analysedNoise === drawnNoise;
       canvas.dataset.drawn = final ? hashFromSettings(settings) : '';
-      if (snippet.open) snippet.update(viewSnippet(settings, canvas.width, canvas.height, pixelsPerCss(), levels), canvas.width, canvas.height, settings.mode);
+      if (snippet.open) {
+        const texts = { glsl: viewSnippet(settings, canvas.width, canvas.height, pixelsPerCss(), levels), shadertoy: shadertoySnippet(settings, canvas.width, canvas.height, pixelsPerCss()) };
+        snippet.update(texts, canvas.width, canvas.height, settings.mode);
+      }
     }
 
     timer.poll();

@@ -1,5 +1,6 @@
 // The snippet panel: the GLSL that reproduces the current picture of noise A, ready to
-// paste, a copy button, and a line that says what it draws and what it leaves out.
+// paste, as a GLSL ES 3.00 fragment shader or a Shadertoy Image tab; a copy button, and a
+// line that says what it draws and what it leaves out.
 import { modes } from './settings.js';
 
 /** @param {HTMLElement} panel the #snippet section of index.html */
@@ -7,6 +8,24 @@ export function createSnippetPanel(panel) {
   const code = panel.querySelector('#snippet-code');
   const note = panel.querySelector('#snippet-note');
   const copy = panel.querySelector('#snippet-copy');
+  const formButton = panel.querySelector('#snippet-form');
+  let form = 'glsl';
+  let last = null; // the arguments of the latest update, to redraw on a switch of form
+  formButton.addEventListener('click', () => {
+    form = form === 'glsl' ? 'shadertoy' : 'glsl';
+    formButton.textContent = form === 'glsl' ? 'Shadertoy' : 'GLSL';
+    if (last) show(...last);
+  });
+
+  function show(texts, width, height, mode) {
+    const text = texts[form];
+    if (code.textContent !== text) code.textContent = text;
+    const alone = mode === 'single' ? '' : ` It draws A alone: the ${modes[mode]} view is the playground's, made of several draws.`;
+    note.textContent =
+      form === 'glsl'
+        ? `GLSL ES 3.00 fragment shader of this picture of A on a ${width}×${height} pixel target: draw one full-screen triangle.${alone}`
+        : `Shadertoy Image tab of A: this extent at any size, z moving with iTime; no warp or levels.${alone}`;
+  }
 
   copy.addEventListener('click', async () => {
     try {
@@ -28,11 +47,10 @@ export function createSnippetPanel(panel) {
     set open(open) {
       panel.hidden = !open;
     },
-    /** Shows `text`, the snippet of A's view on a width × height target, in view `mode`. */
-    update(text, width, height, mode) {
-      if (code.textContent !== text) code.textContent = text;
-      const alone = mode === 'single' ? '' : ` It draws A alone: the ${modes[mode]} view is the playground's, made of several draws.`;
-      note.textContent = `GLSL ES 3.00 fragment shader of this picture of A on a ${width}×${height} pixel target: draw one full-screen triangle.${alone}`;
+    /** Shows the snippet of A's view on a width × height target, in view `mode`, in the chosen form: texts is { glsl, shadertoy }. */
+    update(texts, width, height, mode) {
+      last = [texts, width, height, mode];
+      show(texts, width, height, mode);
     },
   };
 }

@@ -491,6 +491,52 @@ describe('the copied snippet', () => {
   }, 60_000);
 });
 
+test('the snippet panel\'s Shadertoy form draws the same picture as an Image tab would', async () => {
+  const { page, errors, close } = await open('#variant=cellular2x2x2&output=F1&z=0.6&ramp=plasma&cell=36&contrast=1.2');
+  await page.getByRole('button', { name: 'GLSL' }).click();
+  await page.locator('#snippet-code').filter({ hasText: 'void main' }).waitFor();
+  await page.locator('#snippet-form').click();
+  await page.locator('#snippet-code').filter({ hasText: 'void mainImage' }).waitFor();
+  expect(await page.locator('#snippet-note').textContent()).toContain('Shadertoy');
+  const text = await page.locator('#snippet-code').textContent();
+  expect(text).toContain('#define CELLULAR_WIDTH');
+  const picture = await canvasPixels(page);
+  // What Shadertoy adds around an Image tab: the version, precision, iResolution, iTime and a main.
+  const fragment = `#version 300 es\nprecision highp float;\nuniform vec3 iResolution;\nuniform float iTime;\nout vec4 shadertoyColor;\n${text}\nvoid main() { mainImage(shadertoyColor, gl_FragCoord.xy); }\n`;
+  const base64 = await page.evaluate(
+    ({ vertex, fragment, width, height }) => {
+      const gl = Object.assign(document.createElement('canvas'), { width, height }).getContext('webgl2');
+      const program = gl.createProgram();
+      for (const [type, source] of [[gl.VERTEX_SHADER, vertex], [gl.FRAGMENT_SHADER, fragment]]) {
+        const shader = gl.createShader(type);
+        gl.shaderSource(shader, source);
+        gl.compileShader(shader);
+        if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(shader));
+        gl.attachShader(program, shader);
+      }
+      gl.linkProgram(program);
+      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(gl.getProgramInfoLog(program));
+      gl.useProgram(program);
+      gl.uniform3f(gl.getUniformLocation(program, 'iResolution'), width, height, 1);
+      gl.uniform1f(gl.getUniformLocation(program, 'iTime'), 0);
+      gl.bindVertexArray(gl.createVertexArray());
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const pixels = new Uint8Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      let out = '';
+      for (let n = 0; n < pixels.length; n += 0x8000) out += String.fromCharCode(...pixels.subarray(n, n + 0x8000));
+      return btoa(out);
+    },
+    { vertex: vertexSource, fragment, width: picture.width, height: picture.height },
+  );
+  const shadertoyPicture = { ...picture, data: new Uint8Array(Buffer.from(base64, 'base64')) };
+  const max = maxDifference(picture, shadertoyPicture);
+  // CELLULAR_WIDTH / iResolution.x rounds the scale once more than the playground does: a pixel on a border may flip.
+  expect(max, `Shadertoy form: ${picture.width * picture.height} pixels, max difference from the playground ${max}/255`).toBeLessThanOrEqual(TOLERANCE);
+  expect(errors).toEqual([]);
+  await close();
+}, 60_000);
+
 describe('export', () => {
   /** Exports through the panel; `size` null keeps the canvas's. Returns the download. */
   const exportFile = async (page, { format = 'png8', size = null } = {}) => {
