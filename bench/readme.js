@@ -101,7 +101,8 @@ function ringCostText() {
     `(the function before exactness), ${r.evaluations} evaluations a pixel into RGBA8 so the noise and not the pixel write sets the time, ` +
     `in ${r.rounds} interleaved rounds; throughput shipped ÷ ringless, median ± interquartile range (1 is free; the aim is ≥ ${r.target} where the ring is rarely taken). ` +
     'A software renderer runs a group of pixels together and pays for any code a branch holds, so these ratios are a worst case for the code size; ' +
-    'above their default jitter the 2×2 Exact searches take the ring often and pay in full.\n\n' +
+    'above their default jitter the 2×2 Exact searches take the ring often and pay in full. ' +
+    'Benchmark runs recorded before 2026-12-17 timed these functions before they had rings.\n\n' +
     lines.join('\n')
   );
 }
