@@ -14,10 +14,11 @@ import { integerOption } from './integer-option.js';
 import createGL from 'gl';
 import * as snippets from '../src/generated/glsl.js';
 import { catalogue } from '../src/catalogue.js';
-import { HEADER, vertexSource } from '../src/webgl/sources.js';
+import { vertexSource } from '../src/webgl/sources.js';
 import { createProgramFromSources } from '../src/index.js';
 import { createByteTarget, rendererInfo } from './gpu.js';
 import { median, spread } from './stats.js';
+import { callOf, fragmentOf } from './evaluations.js';
 
 export const EVALUATIONS = 16;
 /** The least shipped ÷ ringless ratio the issue allows on the common path. */
@@ -36,23 +37,6 @@ export function withoutRings(source) {
     out = out.slice(0, at) + out.slice(end + 1);
   }
   return out;
-}
-
-/** The GLSL call of `name` at P (a vec2 named P), as one float: F1 + F2, as a user reads both (F1 alone would let the compiler drop F2's work). */
-function callOf(name) {
-  const { dimension, returns, role } = catalogue[name];
-  const point = dimension === 2 ? 'P' : 'vec3(P, u_z)';
-  const call = role === 'configurable' ? `${name}(${point}, vec${dimension}(289.0), 0.0, u_jitter)` : `${name}(${point}, u_jitter)`;
-  return returns === 'vec2' ? `dot(${call}, vec2(1.0))` : returns === 'float' ? call : `dot(${call}.F, vec2(1.0))`;
-}
-
-/** A fragment shader that sums EVALUATIONS calls of `name` (or nothing, for the constant) per pixel. */
-function fragmentOf(name, snippet, metric) {
-  const define = metric ? `#define CELLULAR_METRIC CELLULAR_${metric.toUpperCase()}\n` : '';
-  const body = name
-    ? `  for (int k = 0; k < ${EVALUATIONS}; k++) {\n    vec2 P = gl_FragCoord.xy * (1.0 / 32.0) + vec2(float(k) * 37.31, float(k) * 23.17);\n    sum += ${callOf(name)};\n  }\n`
-    : '  sum = gl_FragCoord.x * 1e-3;\n';
-  return `${HEADER}${define}${snippet}\nuniform float u_jitter;\nuniform float u_z;\nout vec4 color;\nvoid main() {\n  float sum = 0.0;\n${body}  color = vec4(fract(sum), 0.0, 0.0, 1.0);\n}\n`;
 }
 
 /** The cases: every function with rings at its default jitter, the 2x2 Exact ones also at 1, the configurable ones under each ring-taking metric. */
@@ -97,15 +81,18 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
     return { ...entry, draws: Math.min(200, Math.max(2, Math.ceil(0.25 / time({ ...entry, draws: 1 })))) };
   };
 
-  const constant = calibrate({ program: programOf(fragmentOf(null, '', null), 'constant'), jitter: 1 });
+  /** The function summed EVALUATIONS times per pixel, under `metric` where it takes one. */
+  const summed = (name, source, metric) =>
+    fragmentOf({ source, call: callOf(name), evaluations: EVALUATIONS, defines: metric ? [`#define CELLULAR_METRIC CELLULAR_${metric.toUpperCase()}`] : [] });
+  const constant = calibrate({ program: programOf(fragmentOf({ evaluations: EVALUATIONS }), 'constant'), jitter: 1 });
   const pairs = cases().map(({ name, metric, jitter }) => {
     const source = snippets[name];
     const ringless = withoutRings(source);
     if (ringless === source) throw new Error(`${name}: no ring found to cut`);
     return {
       label: `${name}${metric ? ` ${metric}` : ''}, jitter ${+jitter.toFixed(4)}`,
-      shipped: calibrate({ program: programOf(fragmentOf(name, source, metric), name), jitter }),
-      ringless: calibrate({ program: programOf(fragmentOf(name, ringless, metric), `${name} without rings`), jitter }),
+      shipped: calibrate({ program: programOf(summed(name, source, metric), name), jitter }),
+      ringless: calibrate({ program: programOf(summed(name, ringless, metric), `${name} without rings`), jitter }),
       ratios: [],
       rates: [],
     };

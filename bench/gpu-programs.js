@@ -6,6 +6,8 @@ import * as snippets from '../src/generated/glsl.js';
 import { programTemplates } from '../src/generated/program.js';
 import { HEADER, outputSource } from '../src/webgl/sources.js';
 import { lygiaWorley } from './lygia.js';
+import { fragmentOf } from './evaluations.js';
+import { glslWorleyPeer, referenceFound, referencePeer } from './peers.js';
 
 /** The four functions of the source document's table, each timed through every distance output. */
 const FUNCTIONS = ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'];
@@ -100,5 +102,64 @@ export function benchPrograms() {
     reference: null,
     fragment: benchFragment({ source: '', is3D: false, value: '0.5' }),
   });
+  return programs;
+}
+
+/** F1 + F2 of a vec2-returning call: both count, so neither is dead code. */
+const summedCall = (call) => `dot(${call}, vec2(1.0))`;
+
+/**
+ * Every program of the K-evaluation bench, each summing `evaluations` calls per pixel: the
+ * source document's four functions with runtime jitter, their counterparts in each peer
+ * (the reference code only where its folder exists), and the constant shader. An entry of
+ * ours has `peers`: { reference, lygia, glsl-worley } ids of the rows it is compared with.
+ */
+export function evaluationPrograms(evaluations) {
+  const programs = [];
+  const withReference = referenceFound();
+  for (const variant of FUNCTIONS) {
+    const { dimension, defaultJitter } = catalogue[variant];
+    const is3D = dimension === 3;
+    const point = is3D ? 'vec3(P, u_z)' : 'P';
+    const peers = { reference: null, lygia: null, 'glsl-worley': `glsl-worley ${variant}` };
+    programs.push({
+      id: variant,
+      label: `${variant}, runtime jitter ${defaultJitter}`,
+      is3D,
+      jitter: defaultJitter,
+      peers,
+      fragment: fragmentOf({ source: snippets[variant], call: summedCall(`${variant}(${point}, u_jitter)`), evaluations }),
+    });
+    if (withReference) {
+      const { source, name } = referencePeer(variant);
+      peers.reference = `reference ${variant}`;
+      programs.push({
+        id: peers.reference,
+        label: `reference ${name}(vec${dimension}) for ${variant}, jitter ${defaultJitter} as its #define`,
+        is3D,
+        jitter: defaultJitter,
+        fragment: fragmentOf({ source, call: summedCall(`${name}(${point})`), evaluations }),
+      });
+    }
+    programs.push({
+      id: peers['glsl-worley'],
+      label: `glsl-worley worley(vec${dimension}) for ${variant}, runtime jitter ${defaultJitter}`,
+      is3D,
+      jitter: defaultJitter,
+      fragment: fragmentOf({ source: glslWorleyPeer(variant), call: summedCall(`worley(${point}, u_jitter, false)`), evaluations }),
+    });
+    // lygia has one 3×3 and one 3×3×3 search, the counterparts of cellular2D and cellular3D.
+    if (variant === 'cellular2D' || variant === 'cellular3D') {
+      peers.lygia = `lygia worley2 ${is3D ? '3D' : '2D'}`;
+      programs.push({
+        id: peers.lygia,
+        label: `lygia worley2(vec${dimension}), jitter 1`,
+        is3D,
+        jitter: 1,
+        fragment: fragmentOf({ source: lygiaWorley(), call: summedCall(`worley2(${point})`), evaluations }),
+      });
+    }
+  }
+  programs.push({ id: 'constant', label: 'constant (the harness floor; M pixels/s)', is3D: false, jitter: 1, fragment: fragmentOf({ evaluations }) });
   return programs;
 }

@@ -1,10 +1,14 @@
 // The GPU harness: M samples/s of full-screen draws of each bench program into one large
 // RGBA32F target, timed on the host around a batch of draws that a 1-pixel readPixels
-// closes, so the clock stops only when the GPU has finished every draw.
+// closes, so the clock stops only when the GPU has finished every draw. In K-evaluation
+// mode each fragment sums K calls into an RGBA8 target instead, and the rate is M
+// evaluations/s: a function whose one sample per pixel is as fast as the pixel write (the
+// constant shader) is measured there by its own cost.
 import { createFloatTarget, createProgramFromSources } from '../src/index.js';
 import { vertexSource } from '../src/webgl/sources.js';
-import { benchPrograms } from './gpu-programs.js';
+import { benchPrograms, evaluationPrograms } from './gpu-programs.js';
 import { summarise } from './stats.js';
+import { REFERENCE_FOLDER, referenceFound } from './peers.js';
 
 /** Noise units per pixel: cells 32 pixels wide, like a texture seen up close. */
 const SCALE = 1 / 32;
@@ -79,17 +83,30 @@ function timeDraws(gl, draws, { pixel, type }) {
   return seconds;
 }
 
+/** The least K of the K-evaluation mode: fewer, and the pixel write still weighs on the cheap functions. */
+export const LEAST_EVALUATIONS = 16;
+
 /**
  * Times every bench program. Each is warmed up, then given as many draws per timing as
  * fill `seconds`; the repeats are interleaved (every program once, then again), starting
  * one program later each round, so drift in the machine's speed lands on all of them.
+ * With `evaluations` (K, at least LEAST_EVALUATIONS), the K-evaluation programs into an
+ * RGBA8 target, rated in M evaluations/s (the constant shader, which evaluates nothing, in
+ * M pixels/s); without, the one-sample programs, in M samples/s.
  * @param {WebGL2RenderingContext} gl
- * @param {{ size: number, repeats: number, seconds: number, format?: 'rgba32f' | 'rgba8', log?: (line: string) => void }} options
+ * @param {{ size: number, repeats: number, seconds: number, format?: 'rgba32f' | 'rgba8', evaluations?: number, log?: (line: string) => void }} options
  */
-export function benchGPU(gl, { size, repeats, seconds, format = 'rgba32f', log = () => {} }) {
+export function benchGPU(gl, { size, repeats, seconds, format = 'rgba32f', evaluations, log = () => {} }) {
+  const perPixel = evaluations !== undefined;
+  if (perPixel && !(Number.isInteger(evaluations) && evaluations >= LEAST_EVALUATIONS)) {
+    throw new Error(`the evaluations per pixel must be an integer of at least ${LEAST_EVALUATIONS}, got ${evaluations}`);
+  }
+  // The sum is one byte: a float target would only add to the write K mode keeps small.
+  if (perPixel) format = 'rgba8';
   const target = createTarget(gl, size, format);
   const vertexArray = gl.createVertexArray();
-  const entries = benchPrograms().map((entry) => ({
+  const programs = perPixel ? evaluationPrograms(evaluations) : benchPrograms();
+  const entries = programs.map((entry) => ({
     ...entry,
     program: createProgramFromSources(gl, { vertex: vertexSource, fragment: entry.fragment, name: entry.id }),
     samples: [],
@@ -104,7 +121,8 @@ export function benchGPU(gl, { size, repeats, seconds, format = 'rgba32f', log =
       for (let n = 0; n < entries.length; n++) {
         const entry = entries[(n + round) % entries.length];
         prepare(gl, entry, target, vertexArray);
-        entry.samples.push((size * size * entry.draws) / timeDraws(gl, entry.draws, target) / 1e6);
+        const perDraw = entry.id === 'constant' || !perPixel ? size * size : size * size * evaluations;
+        entry.samples.push((perDraw * entry.draws) / timeDraws(gl, entry.draws, target) / 1e6);
       }
       log(`GPU round ${round + 1}/${repeats} done`);
     }
@@ -117,12 +135,7 @@ export function benchGPU(gl, { size, repeats, seconds, format = 'rgba32f', log =
     for (const { program } of entries) gl.deleteProgram(program);
     target.dispose();
   }
-  return {
-    size,
-    format,
-    repeats,
-    scale: SCALE,
-    renderer: rendererInfo(gl),
-    rows: entries.map(({ id, label, reference, draws, samples }) => ({ id, label, reference, draws, samples, ...summarise(samples) })),
-  };
+  const rows = entries.map(({ id, label, reference, peers, draws, samples }) => ({ id, label, reference, peers, draws, samples, ...summarise(samples) }));
+  const run = { mode: perPixel ? 'evaluations' : 'one-sample', size, format, repeats, scale: SCALE, renderer: rendererInfo(gl), rows };
+  return perPixel ? { ...run, evaluations, referenceCode: { folder: REFERENCE_FOLDER, found: referenceFound() } } : run;
 }

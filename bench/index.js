@@ -7,6 +7,11 @@
 //   --cpu-seconds S   CPU seconds per timing --machine NAME  names the results file
 //   --note TEXT       a word on the machine  --out DIR      where the results file goes
 //   --target rgba32f|rgba8   the GPU target's format (rgba32f)
+//   --evaluations K   K-evaluation mode: each fragment sums K (at least 16) calls into an
+//                     RGBA8 target, our functions beside the reference code (when
+//                     ../shared/peers/webgl-noise/ exists), glsl-worley and lygia; the
+//                     results file's name ends in -k<K>; GPU only. Without it, one
+//                     sample a pixel.
 // On a headless NVIDIA machine: ANGLE_DEFAULT_PLATFORM=vulkan, with libvulkan.so.1 copied
 // into node_modules/gl/build/Release (headless-gl's ANGLE loads it from there only).
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -20,6 +25,7 @@ import { benchGPU, rendererInfo } from './gpu.js';
 import { benchCPU } from './cpu.js';
 import { markdownReport } from './report.js';
 import { lygiaVersion } from './lygia.js';
+import { glslWorleyVersion } from './peers.js';
 
 const SOFTWARE = /llvmpipe|softpipe|swiftshader/i;
 
@@ -28,6 +34,7 @@ const { values: options } = parseArgs({
     only: { type: 'string' },
     size: { type: 'string' },
     target: { type: 'string', default: 'rgba32f' },
+    evaluations: { type: 'string' },
     repeats: { type: 'string', default: '7' },
     seconds: { type: 'string' },
     'cpu-seconds': { type: 'string', default: '0.25' },
@@ -42,13 +49,15 @@ const number = (name, value) => {
   return n;
 };
 const repeats = number('repeats', options.repeats);
+const evaluations = options.evaluations === undefined ? undefined : number('evaluations', options.evaluations);
+if (evaluations && options.only === 'cpu') throw new Error('--evaluations times the GPU only: leave out --only cpu');
 const log = (line) => console.error(line);
 
 const results = {
   date: new Date().toISOString(),
   machine: { name: options.machine, cpu: cpus()[0]?.model ?? 'unknown', cores: cpus().length, note: options.note },
   node: process.versions.node,
-  peers: { lygia: lygiaVersion(), 'fastnoise-lite': createRequire(import.meta.url)('fastnoise-lite/package.json').version },
+  peers: { lygia: lygiaVersion(), 'glsl-worley': glslWorleyVersion(), 'fastnoise-lite': createRequire(import.meta.url)('fastnoise-lite/package.json').version },
 };
 
 if (options.only !== 'cpu') {
@@ -58,16 +67,19 @@ if (options.only !== 'cpu') {
   const software = SOFTWARE.test(rendererInfo(gl).renderer);
   const size = number('size', options.size ?? (software ? 512 : 4096));
   const seconds = number('seconds', options.seconds ?? (software ? 0.3 : 0.25));
-  log(`GPU: ${rendererInfo(gl).renderer}, ${size}×${size}`);
-  results.gpu = benchGPU(gl, { size, repeats, seconds, format: options.target, log });
+  log(`GPU: ${rendererInfo(gl).renderer}, ${size}×${size}${evaluations ? `, ${evaluations} evaluations a pixel` : ''}`);
+  results.gpu = benchGPU(gl, { size, repeats, seconds, format: options.target, evaluations, log });
   gl.getExtension('STACKGL_destroy_context')?.destroy();
 }
-if (options.only !== 'gpu') {
+// The CPU harness has no K-evaluation form: its tables belong to the one-sample run.
+if (options.only !== 'gpu' && !evaluations) {
   results.cpu = benchCPU({ repeats, seconds: number('cpu-seconds', options['cpu-seconds']), log });
 }
 
 mkdirSync(options.out, { recursive: true });
-const file = join(options.out, `${results.date.slice(0, 10)}-${options.machine.replace(/[^A-Za-z0-9_.-]+/g, '-')}.json`);
+// A K-evaluation run gets its own file, so it never replaces the one-sample run of the day.
+const mode = evaluations ? `-k${evaluations}` : '';
+const file = join(options.out, `${results.date.slice(0, 10)}-${options.machine.replace(/[^A-Za-z0-9_.-]+/g, '-')}${mode}.json`);
 writeFileSync(file, JSON.stringify(results, null, 2) + '\n');
 console.log(markdownReport(results));
 log(`wrote ${file}`);

@@ -253,13 +253,17 @@ ${ACCURACY_END}`;
 
 // The benchmarks section, from the runs of npm run bench.
 
-/** The latest results of each machine, runs with a GPU on real hardware first. */
+/** The bench mode of a run; runs from before the K-evaluation mode are one-sample ones. */
+const modeOf = (results) => results.gpu?.mode ?? 'one-sample';
+
+/** The latest results of each machine in each mode (one sample a pixel, K evaluations), runs with a GPU on real hardware first. */
 export function latestResults() {
   const latest = new Map();
   for (const file of readdirSync(resultsDir).filter((f) => /^\d{4}-\d{2}-\d{2}-.+\.json$/.test(f)).sort()) {
     const results = readResults(file);
-    const previous = latest.get(results.machine.name);
-    if (!previous || previous.date < results.date) latest.set(results.machine.name, results);
+    const key = `${results.machine.name} ${modeOf(results)}`;
+    const previous = latest.get(key);
+    if (!previous || previous.date < results.date) latest.set(key, results);
   }
   const software = (r) => !r.gpu || /llvmpipe|softpipe|swiftshader/i.test(r.gpu.renderer.renderer);
   return [...latest.values()].sort((a, b) => software(a) - software(b) || b.date.localeCompare(a.date));
@@ -275,7 +279,10 @@ export function benchmarkSection() {
     '`npm run bench` times every function on the GPU through headless-gl and on the CPU, next to a constant shader ' +
       '(the harness floor), the brute-force search (`cellular2DBruteForce`, `cellular3DBruteForce`), lygia\'s `worley2` ' +
       '(read from the `lygia` package at bench time; Prosperity or Patron License) and fastnoise-lite. ' +
-      'Each run writes `bench/results/<date>-<machine>.json`; these tables are generated from the latest of each machine. ' +
+      'Each run writes `bench/results/<date>-<machine>.json`; these tables are generated from the latest of each machine in each mode. ' +
+      'One sample a pixel is what a full-screen draw costs a user; where a function draws as fast as the constant shader, that mode measures the pixel write, so ' +
+      '`npm run bench -- --evaluations 16` (the K-evaluation mode, `<date>-<machine>-k16.json`) sums 16 calls a pixel into an RGBA8 target and sets the four functions ' +
+      'beside the reference code (read from `../shared/peers/webgl-noise/` when that folder exists), `glsl-worley` (npm, MIT) and lygia, in one interleaved run. ' +
       'Absolute GPU figures mean something only on a real GPU; on a software renderer, read the ratios. ' +
       'On a headless NVIDIA machine, run it with `ANGLE_DEFAULT_PLATFORM=vulkan` after copying the system\'s ' +
       '`libvulkan.so.1` into `node_modules/gl/build/Release`: headless-gl\'s ANGLE looks for the Vulkan loader only there.',
@@ -336,7 +343,7 @@ const CLASSIC = ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'];
 
 /** The speed line: the classic functions' F2-F1 on the first run with a real GPU, if there is one. */
 function speedLine() {
-  const run = latestResults().find((results) => results.gpu && !/llvmpipe|softpipe|swiftshader/i.test(results.gpu.renderer.renderer));
+  const run = latestResults().find((results) => results.gpu && modeOf(results) === 'one-sample' && !/llvmpipe|softpipe|swiftshader/i.test(results.gpu.renderer.renderer));
   if (!run) return '**Speed.** No run on a real GPU is recorded yet (`npm run bench`).';
   const row = (id) => run.gpu.rows.find((r) => r.id === id);
   const figures = CLASSIC.filter((name) => row(`${name} F2-F1`)).map((name) => {

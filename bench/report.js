@@ -1,12 +1,16 @@
 // Markdown tables of one run's results: what `npm run bench` prints and the README shows.
 import { judgeTargets } from './targets.js';
-import { compare, summarise } from './stats.js';
+import { compare, median, spread, summarise } from './stats.js';
 
 const fixed = (value, digits) => value.toFixed(digits);
 const ratioOf = (section, row) => {
   const reference = row.reference && section.rows.find((r) => r.id === row.reference);
   return reference ? `${fixed(row.median / reference.median, 2)}×` : '—';
 };
+
+/** A row's repeats in M pixels/s, the constant shader's unit: in K-evaluation mode a pixel is K evaluations. */
+const pixelRates = (section, row) =>
+  section.mode === 'evaluations' && row.id !== 'constant' ? row.samples.map((rate) => rate / section.evaluations) : row.samples;
 
 /** How near the constant shader's median a row must be to count as drawn at its speed. */
 const FLOOR_MARGIN = 0.05;
@@ -21,7 +25,7 @@ const FLOOR_MARGIN = 0.05;
 export function floorNote(section, row) {
   const floor = section.rows.find((r) => r.id === 'constant');
   if (!floor || row.id === floor.id) return null;
-  const { ratio, differs } = compare(summarise(row.samples), summarise(floor.samples));
+  const { ratio, differs } = compare(summarise(pixelRates(section, row)), summarise(floor.samples));
   if (differs) return null;
   return ratio >= 1 - FLOOR_MARGIN ? 'at the floor' : 'too noisy to tell from the floor';
 }
@@ -32,6 +36,28 @@ function table(section, headers) {
     const note = floorNote(section, row);
     const label = note ? `${row.label} (${note})` : row.label;
     lines.push(`| ${label} | ${fixed(row.median, row.median < 100 ? 2 : 0)} | ${fixed(row.spread * 100, 1)}% | ${ratioOf(section, row)} |`);
+  }
+  return lines.join('\n');
+}
+
+/** The K-evaluation table: each of our functions against each peer's counterpart, and every row's pixel rate beside the constant's. */
+function evaluationTable(section) {
+  const peerNames = ['reference', 'lygia', 'glsl-worley'];
+  const headers = ['GPU program', 'M evaluations/s', 'M pixels/s', 'spread', ...peerNames.map((peer) => `× ${peer}`)];
+  const lines = [`| ${headers.join(' | ')} |`, `| ${headers.map((_, n) => (n ? '---:' : '---')).join(' | ')} |`];
+  const rate = (value) => fixed(value, value < 100 ? 2 : 0);
+  for (const row of section.rows) {
+    const note = floorNote(section, row);
+    const label = note ? `${row.label} (${note})` : row.label;
+    const evaluated = row.id === 'constant' ? '—' : rate(row.median);
+    const ratios = peerNames.map((peer) => {
+      const peerRow = row.peers?.[peer] && section.rows.find((r) => r.id === row.peers[peer]);
+      if (!peerRow) return '—';
+      // Both were timed once a round, side by side: the round's ratio cancels drift between rounds.
+      const ratios = row.samples.map((rate, round) => rate / peerRow.samples[round]);
+      return `${fixed(median(ratios), 2)}× ±${fixed(spread(ratios) * 100, 1)}%`;
+    });
+    lines.push(`| ${label} | ${evaluated} | ${rate(median(pixelRates(section, row)))} | ${fixed(row.spread * 100, 1)}% | ${ratios.join(' | ')} |`);
   }
   return lines.join('\n');
 }
@@ -48,7 +74,19 @@ export function describeRun(results) {
 export function markdownReport(results) {
   const { gpu, cpu } = results;
   const out = [`**${describeRun(results)}**`, ''];
-  if (gpu) {
+  if (gpu?.mode === 'evaluations') {
+    const { folder, found } = gpu.referenceCode;
+    out.push(
+      `GPU, K-evaluation mode: each fragment sums ${gpu.evaluations} evaluations (F1 + F2, at points far apart) into a ${gpu.size}×${gpu.size} RGBA8 target, cells ${1 / gpu.scale} px wide; ` +
+        `median of ${gpu.repeats} interleaved repeats; spread is the interquartile range over the median; M pixels/s is M evaluations/s over ${gpu.evaluations}, beside the constant shader's, which evaluates nothing; ` +
+        `× is the median over the rounds of our function's rate over the peer's counterpart's in the same round, ± the interquartile range of those ratios over their median; the same jitter on both sides (lygia's is 1, and it has 3×3 and 3×3×3 searches only). ` +
+        `The reference code (stegu/webgl-noise, jitter as its #define) was ${found ? `read from \`${folder}\`` : `not found at \`${folder}\`, so it has no rows`}; ` +
+        'glsl-worley and lygia from node_modules.',
+      '',
+      evaluationTable(gpu),
+      '',
+    );
+  } else if (gpu) {
     out.push(
       `GPU: ${gpu.size}×${gpu.size} ${(gpu.format ?? 'rgba32f').toUpperCase()} target, cells ${1 / gpu.scale} px wide; median of ${gpu.repeats} interleaved repeats; ` +
         `spread is the interquartile range over the median; "at the floor": as fast as the constant shader (within ${FLOOR_MARGIN * 100}% and the spread), so bound by the harness, not the noise; "too noisy to tell from the floor": slower than the constant shader by its median, but the repeats spread too far to call it measurably slower; × is the ratio to the same function's F2-F1 row (for the brute force and lygia: to the 3×3 function of the same dimension).`,

@@ -18,7 +18,8 @@ function verdict(name, a, b, goal) {
 /** [{ name, ratio, noise, goal, differs, met, a, b }] for every target the results can judge. */
 export function judgeTargets({ gpu, cpu }) {
   const targets = [];
-  if (gpu) {
+  // The targets read one-sample rows; the K-evaluation mode has its own table of ratios.
+  if (gpu && gpu.mode !== 'evaluations') {
     for (const variant of ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2']) {
       targets.push(verdict(`${variant}: runtime jitter within 3% of a literal`, row(gpu, `${variant} F2-F1`), row(gpu, `${variant} literal`), 0.97));
     }

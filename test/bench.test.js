@@ -3,8 +3,9 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
 import { renderProgramSources } from '../src/index.js';
-import { benchPrograms } from '../bench/gpu-programs.js';
-import { benchGPU } from '../bench/gpu.js';
+import { benchPrograms, evaluationPrograms } from '../bench/gpu-programs.js';
+import { LEAST_EVALUATIONS, benchGPU } from '../bench/gpu.js';
+import { referenceFound } from '../bench/peers.js';
 import { benchCPU } from '../bench/cpu.js';
 import { floorNote, markdownReport } from '../bench/report.js';
 import { judgeTargets } from '../bench/targets.js';
@@ -86,6 +87,52 @@ describe('bench harness, tiny run', () => {
     expect(targets).toHaveLength(8);
     for (const t of targets) expect(report).toContain(`| ${t.name} |`);
   });
+});
+
+describe('bench harness, K-evaluation mode, tiny run', { timeout: 120_000 }, () => {
+  const gpu = benchGPU(webgl2(), { size: 8, repeats: 2, seconds: 1e-4, evaluations: LEAST_EVALUATIONS });
+
+  test('every program sums K calls, and every peer row it names exists', () => {
+    const programs = evaluationPrograms(LEAST_EVALUATIONS);
+    const ids = new Set(programs.map((p) => p.id));
+    expect(ids.size).toBe(programs.length);
+    for (const { id, fragment, peers } of programs) {
+      if (id !== 'constant') expect(fragment).toContain(`k < ${LEAST_EVALUATIONS}`);
+      for (const peer of Object.values(peers ?? {})) if (peer) expect(ids.has(peer)).toBe(true);
+    }
+    // The reference code runs exactly when its folder is there.
+    expect(programs.some((p) => p.id.startsWith('reference '))).toBe(referenceFound());
+    expect(programs.filter((p) => p.id.startsWith('glsl-worley '))).toHaveLength(4);
+  });
+
+  test('the results record the mode, K and whether the reference code was found, and every row was timed', () => {
+    expect(gpu).toMatchObject({ mode: 'evaluations', evaluations: LEAST_EVALUATIONS, format: 'rgba8', referenceCode: { found: referenceFound() } });
+    expect(gpu.rows.map((r) => r.id)).toEqual(evaluationPrograms(LEAST_EVALUATIONS).map((p) => p.id));
+    for (const row of gpu.rows) {
+      expect(row.samples).toHaveLength(2);
+      expect(Number.isFinite(row.median) && row.median > 0).toBe(true);
+    }
+    expect(webgl2().getError()).toBe(webgl2().NO_ERROR);
+  });
+
+  test('the report shows a row for every program, with ratios to each peer, and judges no one-sample target', () => {
+    const results = { date: new Date().toISOString(), machine: { name: 'test', cpu: 'test', cores: 1, note: '' }, node: process.versions.node, gpu };
+    const report = markdownReport(results);
+    expect(report).toContain('| GPU program | M evaluations/s | M pixels/s | spread | × reference | × lygia | × glsl-worley |');
+    for (const row of gpu.rows) expect(report).toContain(`| ${row.label}`);
+    expect(judgeTargets(results)).toEqual([]);
+  });
+
+  test('fewer evaluations than the least K are refused', () => {
+    expect(() => benchGPU(webgl2(), { size: 8, repeats: 1, seconds: 1e-4, evaluations: LEAST_EVALUATIONS - 1 })).toThrow(/at least/);
+  });
+});
+
+test('in K-evaluation mode a row is at the floor when its pixel rate (evaluations over K) matches the constant shader', () => {
+  const section = (samples) => ({ mode: 'evaluations', evaluations: 16, rows: [{ id: 'constant', samples: [100, 100, 100, 100] }, { id: 'row', samples }] });
+  const note = (samples) => floorNote(section(samples), section(samples).rows[1]);
+  expect(note([1600, 1600, 1600, 1600])).toBe('at the floor');
+  expect(note([800, 800, 800, 800])).toBeNull();
 });
 
 test.runIf(latestResults().length > 0)('bench/README.md shows the latest results, and both pages are as npm run readme writes them', () => {

@@ -1,0 +1,26 @@
+// Fragment shaders that evaluate a function many times per pixel and sum the results into
+// one byte, so the noise, not the pixel write, sets the time: the K-evaluation form of the
+// GPU bench (npm run bench -- --evaluations K) and of npm run bench:exactness.
+import { catalogue } from '../src/catalogue.js';
+import { HEADER } from '../src/webgl/sources.js';
+
+/** The GLSL call of catalogue function `name` at P (a vec2 named P), as one float: F1 + F2, as a user reads both (F1 alone would let the compiler drop F2's work). */
+export function callOf(name) {
+  const { dimension, returns, role } = catalogue[name];
+  const point = dimension === 2 ? 'P' : 'vec3(P, u_z)';
+  const call = role === 'configurable' ? `${name}(${point}, vec${dimension}(289.0), 0.0, u_jitter)` : `${name}(${point}, u_jitter)`;
+  return returns === 'vec2' ? `dot(${call}, vec2(1.0))` : returns === 'float' ? call : `dot(${call}.F, vec2(1.0))`;
+}
+
+/**
+ * A fragment shader that sums `evaluations` values of `call` (a float expression of the vec2
+ * P, u_jitter and u_z) per pixel, each at a point far from the others; with no call, the
+ * constant shader, which evaluates nothing and measures the harness.
+ */
+export function fragmentOf({ source = '', call = null, evaluations, defines = [] }) {
+  const body = call
+    ? `  for (int k = 0; k < ${evaluations}; k++) {\n    vec2 P = gl_FragCoord.xy * (1.0 / 32.0) + vec2(float(k) * 37.31, float(k) * 23.17);\n    sum += ${call};\n  }\n`
+    : '  sum = gl_FragCoord.x * 1e-3;\n';
+  const head = defines.map((line) => `${line}\n`).join('');
+  return `${HEADER}${head}${source}\nuniform float u_jitter;\nuniform float u_z;\nout vec4 color;\nvoid main() {\n  float sum = 0.0;\n${body}  color = vec4(fract(sum), 0.0, 0.0, 1.0);\n}\n`;
+}
