@@ -3,31 +3,7 @@
 // PNG wants) off the main thread. Every row uses filter 0 (none): the rows go out as they
 // come, with no pass over the whole image. A text chunk can carry the view's URL hash.
 
-const SIGNATURE = new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10]);
-
-const CRC_TABLE = new Uint32Array(256).map((_, n) => {
-  let c = n;
-  for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
-  return c;
-});
-
-/** The CRC-32 of `bytes`, as PNG chunks carry it. */
-export function crc32(bytes) {
-  let crc = 0xffffffff;
-  for (let n = 0; n < bytes.length; n++) crc = CRC_TABLE[(crc ^ bytes[n]) & 0xff] ^ (crc >>> 8);
-  return (crc ^ 0xffffffff) >>> 0;
-}
-
-/** One PNG chunk: length, type, data, CRC of type and data. */
-function chunk(type, data) {
-  const out = new Uint8Array(12 + data.length);
-  const view = new DataView(out.buffer);
-  view.setUint32(0, data.length);
-  for (let n = 0; n < 4; n++) out[4 + n] = type.charCodeAt(n);
-  out.set(data, 8);
-  view.setUint32(8 + data.length, crc32(out.subarray(4, 8 + data.length)));
-  return out;
-}
+import { PNG_SIGNATURE, pngChunk } from '../src/png-chunks.js';
 
 /** The bytes of one row per filter 0: the filter byte, then the samples. */
 export const rowBytes = (width, format) => 1 + width * (format === 'grey16' ? 2 : 3);
@@ -43,8 +19,8 @@ export function createPngWriter({ width, height, format, text = {} }) {
   view.setUint32(4, height);
   header[8] = format === 'grey16' ? 16 : 8; // bit depth
   header[9] = format === 'grey16' ? 0 : 2; // colour type: grey, or RGB
-  const parts = [SIGNATURE, chunk('IHDR', header)];
-  for (const [keyword, value] of Object.entries(text)) parts.push(chunk('tEXt', new TextEncoder().encode(`${keyword}\0${value}`)));
+  const parts = [PNG_SIGNATURE, pngChunk('IHDR', header)];
+  for (const [keyword, value] of Object.entries(text)) parts.push(pngChunk('tEXt', new TextEncoder().encode(`${keyword}\0${value}`)));
 
   const compressor = new CompressionStream('deflate');
   const writer = compressor.writable.getWriter();
@@ -53,7 +29,7 @@ export function createPngWriter({ width, height, format, text = {} }) {
     for (;;) {
       const { done, value } = await reader.read();
       if (done) return;
-      parts.push(chunk('IDAT', value));
+      parts.push(pngChunk('IDAT', value));
     }
   })();
   compressed.catch(() => {}); // an aborted export rejects it; nobody waits for it then
@@ -68,7 +44,7 @@ export function createPngWriter({ width, height, format, text = {} }) {
     async finish() {
       await writer.close();
       await compressed;
-      parts.push(chunk('IEND', new Uint8Array(0)));
+      parts.push(pngChunk('IEND', new Uint8Array(0)));
       return new Blob(parts, { type: 'image/png' });
     },
     abort() {

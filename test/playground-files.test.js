@@ -7,7 +7,8 @@ import { pngRows } from '../playground/export-job.js';
 import { exportFileName } from '../playground/file-name.js';
 import { hashFromSettings } from '../playground/hash.js';
 import { createPfmWriter } from '../playground/pfm.js';
-import { createPngWriter, crc32 } from '../playground/png.js';
+import { createPngWriter } from '../playground/png.js';
+import { crc32 } from '../src/png-chunks.js';
 import { freshSettings } from '../playground/settings.js';
 import { random } from './random.js';
 

@@ -442,6 +442,39 @@ test('playing keeps z tidy in the URL and the field', async () => {
   await close();
 }, 30_000);
 
+/**
+ * Draws a full-screen triangle of `fragment` in a fresh WebGL2 context of the picture's size,
+ * in the page, with float uniforms set by name; returns its pixels as canvasPixels gives them.
+ */
+async function drawInFreshContext(page, fragment, picture, uniforms = {}) {
+  const base64 = await page.evaluate(
+    ({ vertex, fragment, width, height, uniforms }) => {
+      const gl = Object.assign(document.createElement('canvas'), { width, height }).getContext('webgl2');
+      const program = gl.createProgram();
+      for (const [type, source] of [[gl.VERTEX_SHADER, vertex], [gl.FRAGMENT_SHADER, fragment]]) {
+        const shader = gl.createShader(type);
+        gl.shaderSource(shader, source);
+        gl.compileShader(shader);
+        if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(shader));
+        gl.attachShader(program, shader);
+      }
+      gl.linkProgram(program);
+      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(gl.getProgramInfoLog(program));
+      gl.useProgram(program);
+      for (const [name, values] of Object.entries(uniforms)) gl[`uniform${values.length}fv`](gl.getUniformLocation(program, name), values);
+      gl.bindVertexArray(gl.createVertexArray());
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      const pixels = new Uint8Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+      let text = '';
+      for (let n = 0; n < pixels.length; n += 0x8000) text += String.fromCharCode(...pixels.subarray(n, n + 0x8000));
+      return btoa(text);
+    },
+    { vertex: vertexSource, fragment, width: picture.width, height: picture.height, uniforms },
+  );
+  return { ...picture, data: new Uint8Array(Buffer.from(base64, 'base64')) };
+}
+
 describe('the copied snippet', () => {
   test.each([
     ['#variant=cellular2x2x2&output=F1&z=0.6&ramp=plasma&cell=36&contrast=1.2'],
@@ -459,31 +492,7 @@ describe('the copied snippet', () => {
     if (hash.includes('warp')) expect(copied).toContain('#define CELLULAR_WARP 0.6');
 
     const picture = await canvasPixels(page);
-    const base64 = await page.evaluate(
-      ({ vertex, fragment, width, height }) => {
-        const gl = Object.assign(document.createElement('canvas'), { width, height }).getContext('webgl2');
-        const program = gl.createProgram();
-        for (const [type, source] of [[gl.VERTEX_SHADER, vertex], [gl.FRAGMENT_SHADER, fragment]]) {
-          const shader = gl.createShader(type);
-          gl.shaderSource(shader, source);
-          gl.compileShader(shader);
-          if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(shader));
-          gl.attachShader(program, shader);
-        }
-        gl.linkProgram(program);
-        if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(gl.getProgramInfoLog(program));
-        gl.useProgram(program);
-        gl.bindVertexArray(gl.createVertexArray());
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-        const pixels = new Uint8Array(width * height * 4);
-        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-        let text = '';
-        for (let n = 0; n < pixels.length; n += 0x8000) text += String.fromCharCode(...pixels.subarray(n, n + 0x8000));
-        return btoa(text);
-      },
-      { vertex: vertexSource, fragment: copied, width: picture.width, height: picture.height },
-    );
-    const snippetPicture = { ...picture, data: new Uint8Array(Buffer.from(base64, 'base64')) };
+    const snippetPicture = await drawInFreshContext(page, copied, picture);
     const max = maxDifference(picture, snippetPicture);
     expect(max, `snippet in a fresh context: ${picture.width * picture.height} pixels, max difference from the playground ${max}/255`).toBeLessThanOrEqual(TOLERANCE);
     expect(errors).toEqual([]);
@@ -503,33 +512,7 @@ test('the snippet panel\'s Shadertoy form draws the same picture as an Image tab
   const picture = await canvasPixels(page);
   // What Shadertoy adds around an Image tab: the version, precision, iResolution, iTime and a main.
   const fragment = `#version 300 es\nprecision highp float;\nuniform vec3 iResolution;\nuniform float iTime;\nout vec4 shadertoyColor;\n${text}\nvoid main() { mainImage(shadertoyColor, gl_FragCoord.xy); }\n`;
-  const base64 = await page.evaluate(
-    ({ vertex, fragment, width, height }) => {
-      const gl = Object.assign(document.createElement('canvas'), { width, height }).getContext('webgl2');
-      const program = gl.createProgram();
-      for (const [type, source] of [[gl.VERTEX_SHADER, vertex], [gl.FRAGMENT_SHADER, fragment]]) {
-        const shader = gl.createShader(type);
-        gl.shaderSource(shader, source);
-        gl.compileShader(shader);
-        if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(shader));
-        gl.attachShader(program, shader);
-      }
-      gl.linkProgram(program);
-      if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error(gl.getProgramInfoLog(program));
-      gl.useProgram(program);
-      gl.uniform3f(gl.getUniformLocation(program, 'iResolution'), width, height, 1);
-      gl.uniform1f(gl.getUniformLocation(program, 'iTime'), 0);
-      gl.bindVertexArray(gl.createVertexArray());
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-      const pixels = new Uint8Array(width * height * 4);
-      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-      let out = '';
-      for (let n = 0; n < pixels.length; n += 0x8000) out += String.fromCharCode(...pixels.subarray(n, n + 0x8000));
-      return btoa(out);
-    },
-    { vertex: vertexSource, fragment, width: picture.width, height: picture.height },
-  );
-  const shadertoyPicture = { ...picture, data: new Uint8Array(Buffer.from(base64, 'base64')) };
+  const shadertoyPicture = await drawInFreshContext(page, fragment, picture, { iResolution: [picture.width, picture.height, 1], iTime: [0] });
   const max = maxDifference(picture, shadertoyPicture);
   // CELLULAR_WIDTH / iResolution.x rounds the scale once more than the playground does: a pixel on a border may flip.
   expect(max, `Shadertoy form: ${picture.width * picture.height} pixels, max difference from the playground ${max}/255`).toBeLessThanOrEqual(TOLERANCE);

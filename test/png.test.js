@@ -2,7 +2,8 @@
 // devDependency only): every sample, at both depths, grey and RGB, odd sizes.
 import { describe, expect, test } from 'vitest';
 import pngjs from 'pngjs';
-import { crc32, encodePng, encodePngSamples } from '../src/cli/png.js';
+import { encodePng, encodePngSamples } from '../src/cli/png.js';
+import { crc32 } from '../src/png-chunks.js';
 
 /** Integer samples that change along rows and columns and reach both ends of the range. */
 function pattern(count, max) {

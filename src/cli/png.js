@@ -4,34 +4,10 @@
 import { renameSync, rmSync, writeFileSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { deflateSync } from 'node:zlib';
+import { PNG_SIGNATURE, pngChunk } from '../png-chunks.js';
 
-const SIGNATURE = Uint8Array.of(0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a);
 /** PNG colour types: one grey sample a pixel, or red, green and blue. */
 const COLOR_TYPE = { 1: 0, 3: 2 };
-
-// CRC-32 (ISO 3309, as PNG specifies), one table of the byte remainders.
-const CRC_TABLE = new Uint32Array(256).map((_, n) => {
-  let c = n;
-  for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
-  return c;
-});
-
-/** The CRC-32 of `bytes`. */
-export function crc32(bytes) {
-  let c = 0xffffffff;
-  for (let n = 0; n < bytes.length; n++) c = CRC_TABLE[(c ^ bytes[n]) & 0xff] ^ (c >>> 8);
-  return (c ^ 0xffffffff) >>> 0;
-}
-
-/** One chunk: length, type, data, and the CRC of type and data. */
-function chunk(type, data) {
-  const bytes = Buffer.alloc(12 + data.length);
-  bytes.writeUInt32BE(data.length, 0);
-  bytes.write(type, 4, 'latin1');
-  bytes.set(data, 8);
-  bytes.writeUInt32BE(crc32(bytes.subarray(4, 8 + data.length)), 8 + data.length);
-  return bytes;
-}
 
 /**
  * The scanlines as PNG stores them: each row a filter byte and its samples, big-endian.
@@ -70,7 +46,7 @@ export function encodePngSamples({ samples, width, height, channels, depth }) {
   header[8] = depth;
   header[9] = COLOR_TYPE[channels];
   const data = deflateSync(scanlines(samples, width, height, channels, depth));
-  return Buffer.concat([SIGNATURE, chunk('IHDR', header), chunk('IDAT', data), chunk('IEND', Buffer.alloc(0))]);
+  return Buffer.concat([PNG_SIGNATURE, pngChunk('IHDR', header), pngChunk('IDAT', data), pngChunk('IEND', new Uint8Array(0))]);
 }
 
 /**
