@@ -28,6 +28,11 @@ export const CASES = [
   ['cellular3DF3 ÷ cellular3D', 'cellular3DF3', [], 'cellular3D', []],
   ['cellularPeriodic2D Minkowski p=3 ÷ Euclidean', 'cellularPeriodic2D', MINKOWSKI, 'cellularPeriodic2D', []],
   ['cellularPeriodic3D Minkowski p=3 ÷ Euclidean', 'cellularPeriodic3D', MINKOWSKI, 'cellularPeriodic3D', []],
+  ['cellular4D ÷ cellular3D', 'cellular4D', [], 'cellular3D', []],
+  ['cellularPeriodic2DCell ÷ cellularPeriodic2D', 'cellularPeriodic2DCell', [], 'cellularPeriodic2D', []],
+  ['cellularPeriodic3DCell ÷ cellularPeriodic3D', 'cellularPeriodic3DCell', [], 'cellularPeriodic3D', []],
+  ['cellularPeriodic2DEdge ÷ cellularPeriodic2D', 'cellularPeriodic2DEdge', [], 'cellularPeriodic2D', []],
+  ['cellularPeriodic2DGrad ÷ cellularPeriodic2D', 'cellularPeriodic2DGrad', [], 'cellularPeriodic2D', []],
 ];
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
