@@ -27,20 +27,33 @@ export const FAST_AGREEMENT = 4 * 2 ** -23;
 const PERMUTE_FROM = -1;
 const PERMUTE = Int32Array.from({ length: 288 + 288 + 1 - PERMUTE_FROM + 1 }, (_, n) => permute(n + PERMUTE_FROM));
 
-const mod289 = (cell) => ((cell % 289) + 289) % 289;
+/** An integer cell mod 289, in 0..288 (-0 for -0). */
+function mod289(cell) {
+  const m = cell % 289;
+  return m < 0 ? m + 289 : m;
+}
 
-// The families' offset tables, hash 0..288 at index 0 (this search's modulo gives no others).
+// The families' offsets of hashes 0..288, each read through the last permute of the chain:
+// the offset of permute(n + PERMUTE_FROM) at n, so a cell costs one lookup less.
 const lane = (table) => table.subarray(TABLE_ORIGIN, TABLE_ORIGIN + 289);
+const permuted = (table) => Float64Array.from(PERMUTE, (h) => lane(table)[h]);
 const CENTRED = familyOf('cellular2D');
 const SHIFTED = familyOf('cellular2x2');
-const CENTRED_X = lane(CENTRED.offsetX);
-const CENTRED_Y = lane(CENTRED.offsetY);
-const SHIFTED_X = lane(SHIFTED.offsetX);
-const SHIFTED_Y = lane(SHIFTED.offsetY);
-const OFFSET_Z = lane(CENTRED.offsetZ);
+const CENTRED_X = permuted(CENTRED.offsetX);
+const CENTRED_Y = permuted(CENTRED.offsetY);
+const SHIFTED_X = permuted(SHIFTED.offsetX);
+const SHIFTED_Y = permuted(SHIFTED.offsetY);
+const OFFSET_Z = permuted(CENTRED.offsetZ);
+const REACH_XY = Math.max(...lane(CENTRED.offsetX).map(Math.abs), ...lane(CENTRED.offsetY).map(Math.abs));
 
-// The searches of src/cpu/search.js, in doubles, with the tables in place of the formulas.
-function search2D(x, y, jitter, offsetX, offsetY, from, to) {
+// Order and branches, measured (notes/issue-14-perfcpu.md): the F1/F2 updates' mispredicted
+// branches cost more than the arithmetic, so the searches visit cells nearest first (P's
+// own, then the side P leans to, then the other), after which most cells fail `d < f2`
+// and the branch is guessed right. Any visiting order gives the same F1 and F2: they are
+// the two least of the same distances.
+
+/** The 2x2 search: cells 0..1 along each axis. */
+function search2x2(x, y, jitter) {
   const fx = Math.floor(x);
   const fy = Math.floor(y);
   const pix = mod289(fx) - PERMUTE_FROM;
@@ -49,13 +62,13 @@ function search2D(x, y, jitter, offsetX, offsetY, from, to) {
   const pfy = y - fy;
   let f1 = Infinity;
   let f2 = Infinity;
-  for (let i = from; i <= to; i++) {
+  for (let i = 0; i <= 1; i++) {
     const hx = PERMUTE[pix + i] + piy;
     const cx = pfx - (i + 0.5);
-    for (let j = from; j <= to; j++) {
-      const h = PERMUTE[hx + j];
-      const dx = cx + jitter * offsetX[h];
-      const dy = pfy - (j + 0.5) + jitter * offsetY[h];
+    for (let j = 0; j <= 1; j++) {
+      const h = hx + j;
+      const dx = cx + jitter * SHIFTED_X[h];
+      const dy = pfy - (j + 0.5) + jitter * SHIFTED_Y[h];
       const d = dx * dx + dy * dy;
       if (d < f1) {
         f2 = f1;
@@ -66,14 +79,48 @@ function search2D(x, y, jitter, offsetX, offsetY, from, to) {
   return [Math.sqrt(f1), Math.sqrt(f2)];
 }
 
-// The 3D searches visit cubes nearest first along each axis (P's own, then the side P leans
-// to, then the other) and skip a row of cubes when no point in it can come nearer than the
-// F2 found so far: it cannot change F1 or F2, so the result is the full search's. (Worley's
-// 1996 algorithm prunes so; the GLSL does not, since on a GPU the branch costs more.) The
-// orders are for a search of -1..1 and of 0..1, with P below or above the middle.
+/** The 3x3 search, nearest first, all nine cells: a skip test costs more here than the cells it saves. */
+function search2D(x, y, jitter) {
+  const fx = Math.floor(x);
+  const fy = Math.floor(y);
+  const pix = mod289(fx) - PERMUTE_FROM;
+  const piy = mod289(fy) - PERMUTE_FROM;
+  const pfx = x - fx;
+  const pfy = y - fy;
+  const sx = pfx < 0.5 ? -1 : 1;
+  const sy = pfy < 0.5 ? -1 : 1;
+  let f1 = Infinity;
+  let f2 = Infinity;
+  for (let a = 0; a < 3; a++) {
+    const i = a === 0 ? 0 : a === 1 ? sx : -sx;
+    const hx = PERMUTE[pix + i] + piy;
+    const cx = pfx - (i + 0.5);
+    for (let b = 0; b < 3; b++) {
+      const j = b === 0 ? 0 : b === 1 ? sy : -sy;
+      const h = hx + j;
+      const dx = cx + jitter * CENTRED_X[h];
+      const dy = pfy - (j + 0.5) + jitter * CENTRED_Y[h];
+      const d = dx * dx + dy * dy;
+      if (d < f1) {
+        f2 = f1;
+        f1 = d;
+      } else if (d < f2) f2 = d;
+    }
+  }
+  return [Math.sqrt(f1), Math.sqrt(f2)];
+}
+
+// The 3D searches visit cubes nearest first along each axis and skip the rest of a column
+// or row once no point in it can come nearer than the F2 found so far. (Worley's 1996
+// algorithm prunes so; the GLSL does not, since on a GPU the branch costs more. Testing each
+// cube along z too was slower.) The skip is exact in floating point: for a cube at gap g ≥ 0
+// along an axis, |c + jitter·o| rounds to at least |c| − jitter·reach rounded, since rounding
+// is monotone and |jitter·o| ≤ jitter·reach once rounded; so each rounded square, and their
+// rounded sum, is at least the skip test's, and a skipped cube's distance is ≥ F2. Along the
+// order the gaps only grow, so what follows a skipped cube is skipped too. The orders are for
+// a search of -1..1 and of 0..1, with P below or above the middle.
 const THREE = [Int8Array.of(0, -1, 1), Int8Array.of(0, 1, -1)];
 const TWO = [Int8Array.of(0, 1), Int8Array.of(1, 0)];
-const REACH_XY = Math.max(...CENTRED_X.map(Math.abs), ...CENTRED_Y.map(Math.abs));
 
 /** The squared distance along one axis from P to the nearest place a point can take. */
 function gapSquared(c, reach) {
@@ -102,24 +149,27 @@ function search3D(x, y, z, jitter, anchor, orders) {
     const i = columns[a];
     const cx = px - i;
     const gx = gapSquared(cx, reachXY);
-    if (gx >= f2) continue;
+    if (gx >= f2) break;
     const hx = PERMUTE[pix + i] + piy;
     for (let b = 0; b < rows.length; b++) {
       const j = rows[b];
       const cy = py - j;
-      if (gx + gapSquared(cy, reachXY) >= f2) continue;
+      if (gx + gapSquared(cy, reachXY) >= f2) break;
       const hxy = PERMUTE[hx + j] + piz;
       for (let c = 0; c < layers.length; c++) {
         const k = layers[c];
-        const h = PERMUTE[hxy + k];
+        const h = hxy + k;
         const dx = cx + jitter * CENTRED_X[h];
         const dy = cy + jitter * CENTRED_Y[h];
         const dz = pz - k + jitter * OFFSET_Z[h];
         const d = dx * dx + dy * dy + dz * dz;
-        if (d < f1) {
-          f2 = f1;
-          f1 = d;
-        } else if (d < f2) f2 = d;
+        // Far cubes mostly fail the first test, which is then guessed right.
+        if (d < f2) {
+          if (d < f1) {
+            f2 = f1;
+            f1 = d;
+          } else f2 = d;
+        }
       }
     }
   }
@@ -153,7 +203,7 @@ function check({ label, dimension }, p, jitter) {
  */
 export function fastCellular2D(p, jitter = catalogue.cellular2D.defaultJitter) {
   check(FACTS_2D, p, jitter);
-  return search2D(p[0], p[1], jitter, CENTRED_X, CENTRED_Y, FACTS_2D.from, FACTS_2D.to);
+  return search2D(p[0], p[1], jitter);
 }
 
 /**
@@ -164,7 +214,7 @@ export function fastCellular2D(p, jitter = catalogue.cellular2D.defaultJitter) {
  */
 export function fastCellular2x2(p, jitter = catalogue.cellular2x2.defaultJitter) {
   check(FACTS_2X2, p, jitter);
-  return search2D(p[0], p[1], jitter, SHIFTED_X, SHIFTED_Y, FACTS_2X2.from, FACTS_2X2.to);
+  return search2x2(p[0], p[1], jitter);
 }
 
 /**
