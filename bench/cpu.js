@@ -30,10 +30,12 @@ function raster(side, [sx, sy]) {
 }
 
 // Each case gets its own copy of the loop, made by new Function, so V8's inline caches see
-// one noise function each instead of a megamorphic call shared by all of them.
+// one noise function each instead of a megamorphic call shared by all of them. The source
+// names the case: V8 gives copies of the same source text one shared feedback vector, which
+// made the fast functions' call polymorphic with the float32 reference's (issue 14).
 // `step` adds the noise at x, y, z to `sink`, which keeps the work from being optimised away.
-function makeLoop(step) {
-  return new Function('noise', 'points', 'passes', `
+function makeLoop(step, id) {
+  return new Function('noise', 'points', 'passes', `// ${id}
     let sink = 0;
     for (let pass = 0; pass < passes; pass++) {
       for (let n = 0; n < points.length; n += 3) {
@@ -69,7 +71,7 @@ function fastNoiseLite(dimensions) {
     label: `fastnoise-lite cellular ${dimensions}D (Euclidean, Distance2, frequency 1, jitter 1)`,
     reference: null,
     noise: fastNoiseLiteNoise(),
-    loop: makeLoop(`sink += noise.GetNoise(x, y${dimensions === 3 ? ', z' : ''});`),
+    loop: makeLoop(`sink += noise.GetNoise(x, y${dimensions === 3 ? ', z' : ''});`, `fastnoise-lite ${dimensions}D`),
   };
 }
 
@@ -99,7 +101,7 @@ function robustnessCases() {
           reference: id(`fastnoise-lite ${dimensions}D`),
           spacing,
           noise: shape === 'direct' ? fast : closures.fast,
-          loop: shape === 'direct' ? makeLoop(`const F = noise(${point}, 1); sink += F[0] + F[1];`) : closureLoop,
+          loop: shape === 'direct' ? makeLoop(`const F = noise(${point}, 1); sink += F[0] + F[1];`, id(fast.name)) : closureLoop,
         });
         cases.push({
           id: id(`fastnoise-lite ${dimensions}D`),
@@ -107,7 +109,7 @@ function robustnessCases() {
           reference: null,
           spacing,
           noise: shape === 'direct' ? lite : closures.lite,
-          loop: shape === 'direct' ? makeLoop(`sink += noise.GetNoise(x, y${dimensions === 3 ? ', z' : ''});`) : closureLoop,
+          loop: shape === 'direct' ? makeLoop(`sink += noise.GetNoise(x, y${dimensions === 3 ? ', z' : ''});`, id(`fastnoise-lite ${dimensions}D`)) : closureLoop,
         });
       }
     }
@@ -123,9 +125,9 @@ export function cpuCases() {
   for (const [variant, fast] of Object.entries(cpu.fastFunctions)) {
     const { dimension, defaultJitter } = catalogue[variant];
     const args = dimension === 3 ? `[x, y, z], ${defaultJitter}` : `[x, y], ${defaultJitter}`;
-    const loop = () => makeLoop(`const F = noise(${args}); sink += F[0] + F[1];`);
-    cases.push({ id: `${variant} reference`, label: `${variant}, float32 reference`, reference: null, noise: cpu[variant], loop: loop() });
-    cases.push({ id: `${variant} fast`, label: `${fast.name}, float64`, reference: `${variant} reference`, noise: fast, loop: loop() });
+    const loop = (id) => makeLoop(`const F = noise(${args}); sink += F[0] + F[1];`, id);
+    cases.push({ id: `${variant} reference`, label: `${variant}, float32 reference`, reference: null, noise: cpu[variant], loop: loop(`${variant} reference`) });
+    cases.push({ id: `${variant} fast`, label: `${fast.name}, float64`, reference: `${variant} reference`, noise: fast, loop: loop(`${variant} fast`) });
   }
   cases.push(fastNoiseLite(2), fastNoiseLite(3), ...robustnessCases());
   return cases;
