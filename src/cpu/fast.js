@@ -52,54 +52,31 @@ const REACH_XY = Math.max(...lane(CENTRED.offsetX).map(Math.abs), ...lane(CENTRE
 // and the branch is guessed right. Any visiting order gives the same F1 and F2: they are
 // the two least of the same distances.
 
-/** The 2x2 search: cells 0..1 along each axis. */
-function search2x2(x, y, jitter) {
+/**
+ * The 3x3 search (`count` 3: cells -1..1, nearest first) or the 2x2 (`count` 2: cells 0..1),
+ * every cell: a skip test costs more here than the cells it saves.
+ */
+function search2D(x, y, jitter, offsetX, offsetY, count) {
   const fx = Math.floor(x);
   const fy = Math.floor(y);
   const pix = mod289(fx) - PERMUTE_FROM;
   const piy = mod289(fy) - PERMUTE_FROM;
   const pfx = x - fx;
   const pfy = y - fy;
+  // The second cell along each axis: the side P leans to (for 2x2, cell 1); the third the other.
+  const sx = count === 2 || pfx >= 0.5 ? 1 : -1;
+  const sy = count === 2 || pfy >= 0.5 ? 1 : -1;
   let f1 = Infinity;
   let f2 = Infinity;
-  for (let i = 0; i <= 1; i++) {
-    const hx = PERMUTE[pix + i] + piy;
-    const cx = pfx - (i + 0.5);
-    for (let j = 0; j <= 1; j++) {
-      const h = hx + j;
-      const dx = cx + jitter * SHIFTED_X[h];
-      const dy = pfy - (j + 0.5) + jitter * SHIFTED_Y[h];
-      const d = dx * dx + dy * dy;
-      if (d < f1) {
-        f2 = f1;
-        f1 = d;
-      } else if (d < f2) f2 = d;
-    }
-  }
-  return [Math.sqrt(f1), Math.sqrt(f2)];
-}
-
-/** The 3x3 search, nearest first, all nine cells: a skip test costs more here than the cells it saves. */
-function search2D(x, y, jitter) {
-  const fx = Math.floor(x);
-  const fy = Math.floor(y);
-  const pix = mod289(fx) - PERMUTE_FROM;
-  const piy = mod289(fy) - PERMUTE_FROM;
-  const pfx = x - fx;
-  const pfy = y - fy;
-  const sx = pfx < 0.5 ? -1 : 1;
-  const sy = pfy < 0.5 ? -1 : 1;
-  let f1 = Infinity;
-  let f2 = Infinity;
-  for (let a = 0; a < 3; a++) {
+  for (let a = 0; a < count; a++) {
     const i = a === 0 ? 0 : a === 1 ? sx : -sx;
     const hx = PERMUTE[pix + i] + piy;
     const cx = pfx - (i + 0.5);
-    for (let b = 0; b < 3; b++) {
+    for (let b = 0; b < count; b++) {
       const j = b === 0 ? 0 : b === 1 ? sy : -sy;
       const h = hx + j;
-      const dx = cx + jitter * CENTRED_X[h];
-      const dy = pfy - (j + 0.5) + jitter * CENTRED_Y[h];
+      const dx = cx + jitter * offsetX[h];
+      const dy = pfy - (j + 0.5) + jitter * offsetY[h];
       const d = dx * dx + dy * dy;
       if (d < f1) {
         f2 = f1;
@@ -203,7 +180,7 @@ function check({ label, dimension }, p, jitter) {
  */
 export function fastCellular2D(p, jitter = catalogue.cellular2D.defaultJitter) {
   check(FACTS_2D, p, jitter);
-  return search2D(p[0], p[1], jitter);
+  return search2D(p[0], p[1], jitter, CENTRED_X, CENTRED_Y, 3);
 }
 
 /**
@@ -214,7 +191,7 @@ export function fastCellular2D(p, jitter = catalogue.cellular2D.defaultJitter) {
  */
 export function fastCellular2x2(p, jitter = catalogue.cellular2x2.defaultJitter) {
   check(FACTS_2X2, p, jitter);
-  return search2x2(p[0], p[1], jitter);
+  return search2D(p[0], p[1], jitter, SHIFTED_X, SHIFTED_Y, 2);
 }
 
 /**
