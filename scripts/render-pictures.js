@@ -97,6 +97,7 @@ const MINKOWSKI = [1.5, 3, 8];
 const SMOOTHNESS = [0, 0.25, 0.5, 1];
 const TILE = { variant: 'cellular2D', output: 'F2-F1', configurable: true };
 const PERIOD = [5, 5];
+const CELL_PERIOD = [4, 4];
 const FRACTAL = { octaves: 5, lacunarity: 2, gain: 0.5, scale: 1 / 64 };
 const FAR = 4e6; // float32 steps are a quarter cell there
 const PERIODS = 20 * 289; // whole periods of the permutation hash
@@ -146,6 +147,20 @@ const pictures = {
       stretched(drawn({ variant: 'cellular3D', output: 'F1', fractal: 'ridged' }, { ...FRACTAL, z: 0.37 })),
     ],
   ],
+  // The configurable Cell, Edge and Grad forms, one 4 × 4 tile seed 3 each, drawn over two tiles with the seams marked:
+  // cell value under Manhattan and under Chebyshev, the edge distance's borders, F1 lit through its gradient.
+  'configurable-cell.png': () => {
+    const tiled = (variant, output, extra = {}) => drawn({ variant, output, configurable: true, ...extra }, { period: CELL_PERIOD, seed: 3, scale: (2 * CELL_PERIOD[0]) / PANEL });
+    const seams = (grey) => withGrid(grey, PANEL / 2, PANEL / 2);
+    return [
+      [
+        seams(clamped(tiled('cellular2DCell', 'cell value', { metric: 'manhattan' }))),
+        seams(clamped(tiled('cellular2DCell', 'cell value', { metric: 'chebyshev' }))),
+        seams(clamped(tiled('cellular2DEdge', 'value'), (v) => smoothstep(0.03, 0.06, v))),
+        seams(clamped(tiled('cellular2DGrad', 'shaded'))),
+      ],
+    ];
+  },
   // 4D. Top: a loop, (z, w) on a circle of radius LOOP_RADIUS at 0, 1/4, 1/2, 3/4 and 1 turn:
   // the last panel is the first. Bottom: 3D noise changing in time, w = 0 to 1 at z = 0.5.
   'animation-4d.png': () => [
