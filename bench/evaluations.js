@@ -3,8 +3,9 @@
 // GPU bench (npm run bench -- --evaluations K) and of npm run bench:exactness.
 import { catalogue } from '../src/catalogue.js';
 import { HEADER } from '../src/webgl/sources.js';
+import { glslFloat, results } from '../src/results.js';
 
-/** The GLSL call of catalogue function `name` at P (a vec2 named P), as one float: F1 + F2 (+ F3), as a user reads them all (F1 alone would let the compiler drop F2's work). */
+/** The GLSL call of catalogue function `name` at P (a vec2 named P), as one float: F1 + F2 (+ F3), or every float of a struct result (with `callSource(name)`), as a user reads them all (F1 alone would let the compiler drop F2's work). */
 export function callOf(name) {
   const { dimension, returns, role, parameter } = catalogue[name];
   const point = { 2: 'P', 3: 'vec3(P, u_z)', 4: 'vec4(P, u_z, 0.5 * u_z)' }[dimension];
@@ -12,7 +13,17 @@ export function callOf(name) {
   const extra = role === 'configurable' ? `vec${dimension}(289.0), 0.0, ` : parameter ? '0.5, ' : '';
   const call = `${name}(${point}, ${extra}u_jitter)`;
   if (returns === 'vec3') return `dot(${call}, vec3(1.0))`;
-  return returns === 'vec2' ? `dot(${call}, vec2(1.0))` : returns === 'float' ? call : `dot(${call}.F, vec2(1.0))`;
+  return returns === 'vec2' ? `dot(${call}, vec2(1.0))` : returns === 'float' ? call : `cellularBenchSum(${call})`;
+}
+
+/**
+ * GLSL that `callOf(name)` needs beside the function's own source: for a struct result, the
+ * sum of every float in it (ids, points and gradients count, not F alone); else nothing.
+ */
+export function callSource(name) {
+  const { returns } = catalogue[name];
+  if (returns === 'float' || returns === 'vec2' || returns === 'vec3') return '';
+  return `float cellularBenchSum(${returns} r) {\n  return ${results[returns].floats.map((f) => glslFloat(returns, f)).join(' + ')};\n}\n`;
 }
 
 /**

@@ -18,7 +18,7 @@ import { vertexSource } from '../src/webgl/sources.js';
 import { createProgramFromSources } from '../src/index.js';
 import { createByteTarget, rendererInfo } from './gpu.js';
 import { median, spread } from './stats.js';
-import { callOf, fragmentOf } from './evaluations.js';
+import { callOf, callSource, fragmentOf } from './evaluations.js';
 
 export const EVALUATIONS = 16;
 /** The least shipped ÷ ringless ratio the issue allows on the common path. */
@@ -93,7 +93,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const programOf = (fragment, label) => createProgramFromSources(gl, { vertex: vertexSource, fragment, name: label });
   /** The function summed EVALUATIONS times per pixel, under `metric` where it takes one. */
   const summed = (name, source, metric) =>
-    fragmentOf({ source, call: callOf(name), evaluations: EVALUATIONS, defines: metric ? [`#define CELLULAR_METRIC CELLULAR_${metric.toUpperCase()}`] : [] });
+    fragmentOf({ source: source + callSource(name), call: callOf(name), evaluations: EVALUATIONS, defines: metric ? [`#define CELLULAR_METRIC CELLULAR_${metric.toUpperCase()}`] : [] });
   const constant = calibrate({ program: programOf(fragmentOf({ evaluations: EVALUATIONS }), 'constant'), jitter: 1 });
   const pairs = cases().map(({ name, metric, jitter }) => {
     const source = snippets[name];

@@ -13,7 +13,7 @@ import { vertexSource } from '../src/webgl/sources.js';
 import { createProgramFromSources } from '../src/index.js';
 import { rendererInfo } from './gpu.js';
 import { median, spread } from './stats.js';
-import { callOf, fragmentOf } from './evaluations.js';
+import { callOf, callSource, fragmentOf } from './evaluations.js';
 import { integerOption } from './integer-option.js';
 import { EVALUATIONS, drawTimer } from './exactness-cost.js';
 
@@ -40,7 +40,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const size = integerOption('--size', 512);
   const { gl, target, time, calibrate } = drawTimer(size);
   const programOf = (name, defines) =>
-    createProgramFromSources(gl, { vertex: vertexSource, fragment: fragmentOf({ source: snippets[name], call: callOf(name), evaluations: EVALUATIONS, defines }), name });
+    createProgramFromSources(gl, { vertex: vertexSource, fragment: fragmentOf({ source: snippets[name] + callSource(name), call: callOf(name), evaluations: EVALUATIONS, defines }), name });
   const calibrated = (program) => calibrate({ program, jitter: 1 });
   const pairs = CASES.map(([label, name, defines, base, baseDefines]) => ({ label, shipped: calibrated(programOf(name, defines)), baseline: calibrated(programOf(base, baseDefines)), ratios: [] }));
   for (let round = 0; round < rounds; round++) {

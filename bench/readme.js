@@ -10,6 +10,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { floorNote, markdownReport } from './report.js';
 import { instructionSection } from './instruction-table.js';
+import { functionCostSection } from './function-cost-table.js';
 import { percent } from './accuracy.js';
 import { catalogue, pointCount } from '../src/catalogue.js';
 
@@ -507,6 +508,7 @@ const fromBenchFolder = (text) => text.replace(/\]\(bench\//g, '](');
 /** The text of bench/README.md. */
 export function benchPage() {
   const instructions = instructionSection(resultsDir);
+  const costs = functionCostSection(resultsDir);
   return [
     '# Benchmarks, accuracy and precision',
     '',
@@ -519,6 +521,7 @@ export function benchPage() {
     fromBenchFolder(benchmarkSection()),
     '',
     ...(instructions ? ['## Instruction counts', '', instructions, ''] : []),
+    ...(costs ? ['## What the newer functions cost', '', '`node bench/function-cost.js` times each against the function whose points it searches, in one interleaved run.', '', costs, ''] : []),
   ].join('\n');
 }
 
