@@ -3,9 +3,13 @@ import { judgeTargets } from './targets.js';
 import { compare, median, spread, summarise } from './stats.js';
 
 const fixed = (value, digits) => value.toFixed(digits);
+/** A row over its reference: the median of the repeats' paired ratios (each repeat times both, side by side), ± their spread. */
 const ratioOf = (section, row) => {
   const reference = row.reference && section.rows.find((r) => r.id === row.reference);
-  return reference ? `${fixed(row.median / reference.median, 2)}×` : '—';
+  if (!reference) return '—';
+  if (reference.samples.length !== row.samples.length) return `${fixed(row.median / reference.median, 2)}×`;
+  const ratios = row.samples.map((rate, repeat) => rate / reference.samples[repeat]);
+  return `${fixed(median(ratios), 2)}× ±${fixed(spread(ratios) * 100, 1)}%`;
 };
 
 /** A row's repeats in M pixels/s, the constant shader's unit: in K-evaluation mode a pixel is K evaluations. */
