@@ -6,6 +6,7 @@
 // here are cellular2D's, bit for bit. Cells are offsets from P's cell, in [-1, 1]^2 here.
 #include "cellular2D.glsl"
 #include "cellular-point2D.glsl"
+#include "cellular-first.glsl"
 #ifndef CELLULAR_NEAREST_2D_GLSL
 #define CELLULAR_NEAREST_2D_GLSL
 
@@ -27,16 +28,23 @@ void cellularKeepNearest(inout vec2 dist, inout vec4 cells, vec3 column, float i
   cellularKeepNearest(dist, cells, column.z, vec2(i, 1.0));
 }
 
-// F1^2 and F2^2 of cellular2D, and in cells the offsets of the cells that give them.
+// The cell offset of index n of cellular2D's block (n = 3 (x + 1) + y + 1).
+vec2 cellular2DBlockCell(float n) {
+  float x = floor((n + 0.5) * (1.0 / 3.0));
+  return vec2(x, n - 3.0 * x) - 1.0;
+}
+
+// F1^2 and F2^2 of cellular2D, and in cells the offsets of the cells that give them:
+// cellular2D's own network, then the cells found by their distances (cellular-first.glsl).
 vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
-  vec2 Pi = cellularMod289(floor(P));
-  vec2 Pf = fract(P);
-  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
-  vec2 dist = vec2(100.0); // above any squared distance in the block (under 8)
-  cells = vec4(0.0);
-  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter), -1.0);
-  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter), 0.0);
-  cellularKeepNearest(dist, cells, cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter), 1.0);
+  vec3 left;
+  vec3 middle;
+  vec3 right;
+  cellular2DBlock(P, jitter, left, middle, right);
+  vec2 dist = cellular2DLowestTwo(left, middle, right);
+  float first = cellularFirstLane(left, dist.x, 0.0, -1.0, cellularFirstLane(middle, dist.x, 3.0, -1.0, cellularFirstLane(right, dist.x, 6.0, -1.0, 9.0)));
+  float second = cellularFirstLane(left, dist.y, 0.0, first, cellularFirstLane(middle, dist.y, 3.0, first, cellularFirstLane(right, dist.y, 6.0, first, 9.0)));
+  cells = vec4(cellular2DBlockCell(first), cellular2DBlockCell(second));
   return dist;
 }
 

@@ -9,6 +9,7 @@
 #include "cellular3D.glsl"
 #include "cellular-point3D.glsl"
 #include "cellular-outside.glsl"
+#include "cellular-first.glsl"
 #ifndef CELLULAR_NEAREST_3D_GLSL
 #define CELLULAR_NEAREST_3D_GLSL
 
@@ -31,27 +32,33 @@ void cellularKeepNearest(inout vec2 dist, inout vec3 c1, inout vec3 c2, vec3 row
   cellularKeepNearest(dist, c1, c2, row.z, vec3(1.0, j, k));
 }
 
-// F1^2 and F2^2 of cellular3D, and in c1, c2 the offsets of the cubes that give them.
+// The cube offset of index n of cellular3D's block (n = 9 (z + 1) + 3 (y + 1) + x + 1).
+vec3 cellular3DBlockCell(float n) {
+  float z = floor((n + 0.5) * (1.0 / 9.0));
+  float xy = n - 9.0 * z;
+  float y = floor((xy + 0.5) * (1.0 / 3.0));
+  return vec3(xy - 3.0 * y, y, z) - 1.0;
+}
+
+// The index in cellular3D's block of the first cube, in the search's order, whose squared
+// distance is d, other than the cube skip (cellular-first.glsl).
+float cellular3DFirstCell(vec3 rows[9], float d, float skip) {
+  float found = 27.0; // none
+  for (int r = 8; r >= 0; r--) found = cellularFirstLane(rows[r], d, 3.0 * float(r), skip, found);
+  return found;
+}
+
+// F1^2 and F2^2 of cellular3D, and in c1, c2 the offsets of the cubes that give them:
+// cellular3D's own network, then the cubes found by their distances.
 vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
+  vec3 rows[9];
+  cellular3DBlock(P, jitter, rows);
+  vec2 dist = cellular3DLowestTwo(rows);
+  float first = cellular3DFirstCell(rows, dist.x, -1.0);
+  c1 = cellular3DBlockCell(first);
+  c2 = cellular3DBlockCell(cellular3DFirstCell(rows, dist.y, first));
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
-  vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
-  vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
-  vec3 hxyLevel = cellularPermute(hx + Pi.y);
-  vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
-  vec2 dist = vec2(100.0); // above any squared distance in the block (under 12)
-  c1 = vec3(0.0);
-  c2 = vec3(0.0);
-  // The rows in cellular3D's order, z layer by z layer.
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter), -1.0, -1.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter), 0.0, -1.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter), 1.0, -1.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter), -1.0, 0.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter), 0.0, 0.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter), 1.0, 0.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter), -1.0, 1.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter), 0.0, 1.0);
-  cellularKeepNearest(dist, c1, c2, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter), 1.0, 1.0);
   // Where a point of the shell two cubes away could be nearer than F1 (cellular3D misses it,
   // rarely, at jitter near 1), search that shell too, in the same z, y, x order.
   bool ring = sqrt(dist.x) > cellularOutsideBlock(Pc, 0.0, jitter);

@@ -39,7 +39,9 @@ vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
   return cellular2DColumnDistances(Pf, cellular2DColumnHash(hx, Piy), i, jitter);
 }
 
-vec2 cellular2D(vec2 P, float jitter) {
+// The squared distances of the 3x3 block: left, middle and right are the columns at x
+// offsets -1, 0, 1, their lanes the y offsets -1, 0, 1.
+void cellular2DBlock(vec2 P, float jitter, out vec3 left, out vec3 middle, out vec3 right) {
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
@@ -48,13 +50,25 @@ vec2 cellular2D(vec2 P, float jitter) {
   vec3 hLeft = cellular2DColumnHash(hx.x, Pi.y);
   vec3 hMiddle = cellular2DColumnHash(hx.y, Pi.y);
   vec3 hRight = cellular2DColumnHash(hx.z, Pi.y);
-  vec3 left = cellular2DColumnDistances(Pf, hLeft, -1.0, jitter);
-  vec3 middle = cellular2DColumnDistances(Pf, hMiddle, 0.0, jitter);
-  vec3 right = cellular2DColumnDistances(Pf, hRight, 1.0, jitter);
+  left = cellular2DColumnDistances(Pf, hLeft, -1.0, jitter);
+  middle = cellular2DColumnDistances(Pf, hMiddle, 0.0, jitter);
+  right = cellular2DColumnDistances(Pf, hRight, 1.0, jitter);
+}
+
+// The smallest and second-smallest of the block's squared distances.
+vec2 cellular2DLowestTwo(vec3 left, vec3 middle, vec3 right) {
   vec3 lo = min(left, middle);
   vec3 hi = max(left, middle);
   cellularKeepTwo(lo, hi, right);
-  return sqrt(cellularLowestTwo(lo, hi));
+  return cellularLowestTwo(lo, hi);
+}
+
+vec2 cellular2D(vec2 P, float jitter) {
+  vec3 left;
+  vec3 middle;
+  vec3 right;
+  cellular2DBlock(P, jitter, left, middle, right);
+  return sqrt(cellular2DLowestTwo(left, middle, right));
 }
 
 vec2 cellular2D(vec2 P) { return cellular2D(P, 1.0); }

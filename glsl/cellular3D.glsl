@@ -37,7 +37,9 @@ vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter)
   return cellular3DRowDistances(Pc, cellularPermute(hxy + Piz + k), j, k, jitter);
 }
 
-vec2 cellular3D(vec3 P, float jitter) {
+// The squared distances of the 3x3x3 block: rows[3 (k + 1) + j + 1] holds the row of cubes
+// at offsets (-1..1, j, k), its lanes the x offsets.
+void cellular3DBlock(vec3 P, float jitter, out vec3 rows[9]) {
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
@@ -55,18 +57,35 @@ vec2 cellular3D(vec3 P, float jitter) {
   vec3 hBelowFront = cellularPermute(hxyBelow + Pi.z + 1.0);
   vec3 hLevelFront = cellularPermute(hxyLevel + Pi.z + 1.0);
   vec3 hAboveFront = cellularPermute(hxyAbove + Pi.z + 1.0);
-  vec3 d0 = cellular3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
-  vec3 d1 = cellular3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
-  vec3 lo = min(d0, d1);
-  vec3 hi = max(d0, d1);
-  cellularKeepTwo(lo, hi, cellular3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter));
-  cellularKeepTwo(lo, hi, cellular3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellular3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellular3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellular3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter));
-  cellularKeepTwo(lo, hi, cellular3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter));
-  cellularKeepTwo(lo, hi, cellular3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter));
-  return sqrt(cellularLowestTwo(lo, hi));
+  rows[0] = cellular3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
+  rows[1] = cellular3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
+  rows[2] = cellular3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter);
+  rows[3] = cellular3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter);
+  rows[4] = cellular3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter);
+  rows[5] = cellular3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter);
+  rows[6] = cellular3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter);
+  rows[7] = cellular3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter);
+  rows[8] = cellular3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter);
+}
+
+// The smallest and second-smallest of the block's squared distances.
+vec2 cellular3DLowestTwo(vec3 rows[9]) {
+  vec3 lo = min(rows[0], rows[1]);
+  vec3 hi = max(rows[0], rows[1]);
+  cellularKeepTwo(lo, hi, rows[2]);
+  cellularKeepTwo(lo, hi, rows[3]);
+  cellularKeepTwo(lo, hi, rows[4]);
+  cellularKeepTwo(lo, hi, rows[5]);
+  cellularKeepTwo(lo, hi, rows[6]);
+  cellularKeepTwo(lo, hi, rows[7]);
+  cellularKeepTwo(lo, hi, rows[8]);
+  return cellularLowestTwo(lo, hi);
+}
+
+vec2 cellular3D(vec3 P, float jitter) {
+  vec3 rows[9];
+  cellular3DBlock(P, jitter, rows);
+  return sqrt(cellular3DLowestTwo(rows));
 }
 
 vec2 cellular3D(vec3 P) { return cellular3D(P, 1.0); }
