@@ -12,14 +12,22 @@
 // Unlike F2 - F1 (a lower bound: edge >= (F2 - F1) / 2), it is a true distance, so a
 // threshold on it draws borders of even width.
 // Exact at every P and jitter: cellular2D's nearest point is the true one (an exhaustive
-// walk proves it; see its Accuracy line), and b's bisector is at least (|b - P| - F1) / 2 from P, and a point 3
-// cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the
-// 5x5 cells around P hold the answer. Otherwise (rare: test/edge.test.js prints how near
-// its points come) the ring 3 cells away is searched too; 4 away (3.07 from P) never
-// counts, as F1 + 2 edge <= 2R - F1 < 2.63 with R = 1.31 the farthest P is from its point.
-// Cost: cellular2D's 9 points, then 24 more points and bisectors, each with its own hash
-// and a normalize: several times cellular2D.
+// walk proves it; see its Accuracy line), and b's bisector is at least (|b - P| - F1) / 2
+// from P, so a ring of cells whose points are all at least r from P can lower the edge only
+// where F1 + 2 edge > r. The 3x3 block around P is searched always. The ring 2 cells away
+// is searched where F1 + 2 edge exceeds the bound of cellular-outside.glsl for points
+// outside the block; that bound gives up 1/1024, far more than the rounding of F1, edge
+// and a bisector distance (below 1e-5 each), so where the test fails each of the ring's
+// bisector distances is above edge in float32 too, and min would have left edge as it was,
+// bit for bit. A point 3 cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2
+// edge is below that the 5x5 cells around P hold the answer. Otherwise (rare:
+// test/edge.test.js prints how near its points come) the ring 3 cells away is searched
+// too; 4 away (3.07 from P) never counts, as F1 + 2 edge <= 2R - F1 < 2.63 with R = 1.31
+// the farthest P is from its point.
+// Cost: cellular2D's 9 points, then 8 more points and bisectors, each with its own hash
+// and a normalize, 16 more where the ring 2 away can count: a few times cellular2D.
 #include "cellular-nearest2D.glsl"
+#include "cellular-outside.glsl"
 #ifndef CELLULAR_2D_EDGE_GLSL
 #define CELLULAR_2D_EDGE_GLSL
 
@@ -37,19 +45,24 @@ float cellular2DEdge(vec2 P, float jitter) {
   vec2 Pf = fract(P);
   vec2 a = cellular2DDelta(Pi, Pf, cells.xy, jitter);
   float edge = 100.0; // above any distance to a bisector
-  for (int i = -2; i <= 2; i++) {
-    for (int j = -2; j <= 2; j++) {
+  for (int i = -1; i <= 1; i++) {
+    for (int j = -1; j <= 1; j++) {
       vec2 c = vec2(float(i), float(j));
       if (c != cells.xy) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
     }
   }
-  if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter) {
-    for (int i = -3; i <= 3; i++) {
-      for (int j = -3; j <= 3; j++) {
-        vec2 c = vec2(float(i), float(j));
-        if (max(abs(c.x), abs(c.y)) == 3.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
-      }
-    }
+  // The rings 2 and 3 cells away, each only where it can count (see the header). A run-time
+  // trip count (CELLULAR_RING) skips a loop where no pixel of a group needs it; min is
+  // exact, so the order of the folds is free.
+  bool ring2 = F1 + 2.0 * edge > cellularOutsideBlock(Pf - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(25, ring2); n++) {
+    vec2 c = cellularBlockCell2D(n, 5) - 2.0;
+    if (ring2 && max(abs(c.x), abs(c.y)) == 2.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+  }
+  bool ring3 = F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter;
+  for (int n = 0; n < CELLULAR_RING(49, ring3); n++) {
+    vec2 c = cellularBlockCell2D(n, 7) - 3.0;
+    if (ring3 && max(abs(c.x), abs(c.y)) == 3.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
   }
   // Each bisector distance is >= 0 for the true nearest point; this takes off rounding's -1e-8 on a border.
   return max(edge, 0.0);

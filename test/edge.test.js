@@ -130,10 +130,11 @@ test.each([
   ['cellular3DEdge', 3],
 ])('%s with the outer ring always searched matches the CPU on the GPU', (variant, components) => {
   const gl = webgl2();
-  const condition = 'if (F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter)';
+  // The outer ring's test, wherever the search states it.
+  const condition = 'F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter';
   const sources = renderProgramSources(variant, 'value');
   expect(sources.fragment).toContain(condition);
-  const program = createProgramFromSources(gl, { ...sources, fragment: sources.fragment.replace(condition, 'if (true)') });
+  const program = createProgramFromSources(gl, { ...sources, fragment: sources.fragment.replace(condition, 'true') });
   const SIDE = 32;
   const view = { scale: 1 / 8, offset: [5, -3], z: 0.75, jitter: 1 };
   const target = createFloatTarget(gl, SIDE, SIDE);
