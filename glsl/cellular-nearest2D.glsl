@@ -42,8 +42,9 @@ vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
   vec3 right;
   cellular2DBlock(P, jitter, left, middle, right);
   vec2 dist = cellular2DLowestTwo(left, middle, right);
-  float first = cellularFirstLane(left, dist.x, 0.0, -1.0, cellularFirstLane(middle, dist.x, 3.0, -1.0, cellularFirstLane(right, dist.x, 6.0, -1.0, 9.0)));
-  float second = cellularFirstLane(left, dist.y, 0.0, first, cellularFirstLane(middle, dist.y, 3.0, first, cellularFirstLane(right, dist.y, 6.0, first, 9.0)));
+  float first = cellularFirstLane(left, dist.x, 0.0, cellularFirstLane(middle, dist.x, 3.0, cellularFirstLane(right, dist.x, 6.0, 9.0)));
+  vec2 atSecond = cellularFirstTwoLanes(left, dist.y, 0.0, cellularFirstTwoLanes(middle, dist.y, 3.0, cellularFirstTwoLanes(right, dist.y, 6.0, vec2(9.0))));
+  float second = cellularSecondCell(dist, atSecond);
   cells = vec4(cellular2DBlockCell(first), cellular2DBlockCell(second));
   return dist;
 }

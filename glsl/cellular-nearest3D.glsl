@@ -41,10 +41,16 @@ vec3 cellular3DBlockCell(float n) {
 }
 
 // The index in cellular3D's block of the first cube, in the search's order, whose squared
-// distance is d, other than the cube skip (cellular-first.glsl).
-float cellular3DFirstCell(vec3 rows[9], float d, float skip) {
+// distance is d, and of the earliest two (cellular-first.glsl).
+float cellular3DFirstCell(vec3 rows[9], float d) {
   float found = 27.0; // none
-  for (int r = 8; r >= 0; r--) found = cellularFirstLane(rows[r], d, 3.0 * float(r), skip, found);
+  for (int r = 8; r >= 0; r--) found = cellularFirstLane(rows[r], d, 3.0 * float(r), found);
+  return found;
+}
+
+vec2 cellular3DFirstTwoCells(vec3 rows[9], float d) {
+  vec2 found = vec2(27.0); // none
+  for (int r = 8; r >= 0; r--) found = cellularFirstTwoLanes(rows[r], d, 3.0 * float(r), found);
   return found;
 }
 
@@ -54,9 +60,8 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
   vec3 rows[9];
   cellular3DBlock(P, jitter, rows);
   vec2 dist = cellular3DLowestTwo(rows);
-  float first = cellular3DFirstCell(rows, dist.x, -1.0);
-  c1 = cellular3DBlockCell(first);
-  c2 = cellular3DBlockCell(cellular3DFirstCell(rows, dist.y, first));
+  c1 = cellular3DBlockCell(cellular3DFirstCell(rows, dist.x));
+  c2 = cellular3DBlockCell(cellularSecondCell(dist, cellular3DFirstTwoCells(rows, dist.y)));
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
   // Where a point of the shell two cubes away could be nearer than F1 (cellular3D misses it,
