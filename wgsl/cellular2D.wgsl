@@ -16,10 +16,14 @@
 #include "cellular-hash.wgsl"
 #include "cellular-sort.wgsl"
 
+// The hashes of the column of cells whose x hash is hx; the lanes are the y offsets -1, 0, 1.
+fn cellular2DColumnHash(hx: f32, Piy: f32) -> vec3f {
+  return cellularPermutev3(hx + Piy + vec3f(-1.0, 0.0, 1.0));
+}
+
 // Squared distances from Pf to the feature points of the column of cells at x offset i
-// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1). hx is the column's x hash.
-fn cellular2DColumn(Pf: vec2f, Piy: f32, hx: f32, i: f32, jitter: f32) -> vec3f {
-  let h = cellularPermutev3(hx + Piy + vec3f(-1.0, 0.0, 1.0));
+// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1), whose hashes are h.
+fn cellular2DColumnDistances(Pf: vec2f, h: vec3f, i: f32, jitter: f32) -> vec3f {
   let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   let dx = Pf.x - (i + 0.5) + jitter * ox;
@@ -27,13 +31,23 @@ fn cellular2DColumn(Pf: vec2f, Piy: f32, hx: f32, i: f32, jitter: f32) -> vec3f 
   return dx * dx + dy * dy;
 }
 
+// The same distances from the column's x hash hx, for the searches that visit one column at a time.
+fn cellular2DColumn(Pf: vec2f, Piy: f32, hx: f32, i: f32, jitter: f32) -> vec3f {
+  return cellular2DColumnDistances(Pf, cellular2DColumnHash(hx, Piy), i, jitter);
+}
+
 fn cellular2D(P: vec2f, jitter: f32) -> vec2f {
   let Pi = cellularMod289v2(floor(P));
   let Pf = fract(P);
   let hx = cellularPermutev3(Pi.x + vec3f(-1.0, 0.0, 1.0));
-  let left = cellular2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
-  let middle = cellular2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
-  let right = cellular2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
+  // Every hash before any distance, as in the GLSL twin: the independent hash chains side
+  // by side overlap (same values).
+  let hLeft = cellular2DColumnHash(hx.x, Pi.y);
+  let hMiddle = cellular2DColumnHash(hx.y, Pi.y);
+  let hRight = cellular2DColumnHash(hx.z, Pi.y);
+  let left = cellular2DColumnDistances(Pf, hLeft, -1.0, jitter);
+  let middle = cellular2DColumnDistances(Pf, hMiddle, 0.0, jitter);
+  let right = cellular2DColumnDistances(Pf, hRight, 1.0, jitter);
   var lo = min(left, middle);
   var hi = max(left, middle);
   cellularKeepTwo(&lo, &hi, right);

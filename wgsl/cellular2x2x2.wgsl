@@ -15,10 +15,9 @@
 #include "cellular-hash.wgsl"
 #include "cellular-sort.wgsl"
 
-// Squared distances from Pf to the feature points of the layer of cubes at z offset k;
-// the lanes are the cubes (0,0), (1,0), (0,1), (1,1). hxy is the layer's xy hash.
-fn cellular2x2x2Layer(Pf: vec3f, hxy: vec4f, Piz: f32, k: f32, jitter: f32) -> vec4f {
-  let h = cellularPermutev4(hxy + Piz + k);
+// Squared distances from Pf to the feature points of the layer of cubes at z offset k,
+// whose hashes are h; the lanes are the cubes (0,0), (1,0), (0,1), (1,1).
+fn cellular2x2x2Layer(Pf: vec3f, h: vec4f, k: f32, jitter: f32) -> vec4f {
   let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   let oy = cellularMod7v4(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
@@ -33,7 +32,10 @@ fn cellular2x2x2(P: vec3f, jitter: f32) -> vec2f {
   let Pf = fract(P);
   var hxy = cellularPermutev4(Pi.x + vec4f(0.0, 1.0, 0.0, 1.0));
   hxy = cellularPermutev4(hxy + Pi.y + vec4f(0.0, 0.0, 1.0, 1.0));
-  let near = cellular2x2x2Layer(Pf, hxy, Pi.z, 0.0, jitter);
-  let far = cellular2x2x2Layer(Pf, hxy, Pi.z, 1.0, jitter);
+  // Both layers' hashes before any distance, as in the GLSL twin (same values).
+  let hNear = cellularPermutev4(hxy + Pi.z + 0.0);
+  let hFar = cellularPermutev4(hxy + Pi.z + 1.0);
+  let near = cellular2x2x2Layer(Pf, hNear, 0.0, jitter);
+  let far = cellular2x2x2Layer(Pf, hFar, 1.0, jitter);
   return sqrt(cellularLowestTwoPairv4(min(near, far), max(near, far)));
 }

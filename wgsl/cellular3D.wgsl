@@ -18,9 +18,8 @@
 #include "cellular-sort.wgsl"
 
 // Squared distances from Pc (P relative to its cube's centre) to the feature points of the
-// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's hash.
-fn cellular3DRow(Pc: vec3f, hxy: vec3f, Piz: f32, j: f32, k: f32, jitter: f32) -> vec3f {
-  let h = cellularPermutev3(hxy + Piz + k);
+// row of cubes at offsets (-1..1, j, k), whose hashes are h; the lanes are the x offsets.
+fn cellular3DRowDistances(Pc: vec3f, h: vec3f, j: f32, k: f32, jitter: f32) -> vec3f {
   let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
@@ -30,6 +29,11 @@ fn cellular3DRow(Pc: vec3f, hxy: vec3f, Piz: f32, j: f32, k: f32, jitter: f32) -
   return dx * dx + dy * dy + dz * dz;
 }
 
+// The same distances from the row's xy hash hxy, for the searches that visit one row at a time.
+fn cellular3DRow(Pc: vec3f, hxy: vec3f, Piz: f32, j: f32, k: f32, jitter: f32) -> vec3f {
+  return cellular3DRowDistances(Pc, cellularPermutev3(hxy + Piz + k), j, k, jitter);
+}
+
 fn cellular3D(P: vec3f, jitter: f32) -> vec2f {
   let Pi = cellularMod289v3(floor(P));
   let Pc = fract(P) - 0.5;
@@ -37,16 +41,27 @@ fn cellular3D(P: vec3f, jitter: f32) -> vec2f {
   let hxyBelow = cellularPermutev3(hx + Pi.y - 1.0);
   let hxyLevel = cellularPermutev3(hx + Pi.y);
   let hxyAbove = cellularPermutev3(hx + Pi.y + 1.0);
-  let d0 = cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, -1.0, jitter);
-  let d1 = cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, -1.0, jitter);
+  // Every hash before any distance, as in the GLSL twin: the nine independent hash chains
+  // side by side overlap (same values).
+  let hBelowBack = cellularPermutev3(hxyBelow + Pi.z - 1.0);
+  let hLevelBack = cellularPermutev3(hxyLevel + Pi.z - 1.0);
+  let hAboveBack = cellularPermutev3(hxyAbove + Pi.z - 1.0);
+  let hBelow = cellularPermutev3(hxyBelow + Pi.z + 0.0);
+  let hLevel = cellularPermutev3(hxyLevel + Pi.z + 0.0);
+  let hAbove = cellularPermutev3(hxyAbove + Pi.z + 0.0);
+  let hBelowFront = cellularPermutev3(hxyBelow + Pi.z + 1.0);
+  let hLevelFront = cellularPermutev3(hxyLevel + Pi.z + 1.0);
+  let hAboveFront = cellularPermutev3(hxyAbove + Pi.z + 1.0);
+  let d0 = cellular3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
+  let d1 = cellular3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
   var lo = min(d0, d1);
   var hi = max(d0, d1);
-  cellularKeepTwo(&lo, &hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, -1.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 0.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 0.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 0.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRow(Pc, hxyBelow, Pi.z, -1.0, 1.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRow(Pc, hxyLevel, Pi.z, 0.0, 1.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRow(Pc, hxyAbove, Pi.z, 1.0, 1.0, jitter));
+  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter));
+  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter));
+  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter));
+  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter));
+  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter));
+  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter));
+  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter));
   return sqrt(cellularLowestTwoPairv3(lo, hi));
 }
