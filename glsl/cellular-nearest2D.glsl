@@ -2,8 +2,9 @@
 // feature points, and where a given cell's feature point lies. Shared by cellular2DCell,
 // cellular2DEdge and cellular2DGrad.
 //
-// The squared distances come from cellular2D's own column helper, so the F1 and F2 found
-// here are cellular2D's, bit for bit. Cells are offsets from P's cell, in [-1, 1]^2 here.
+// The squared distances and F1, F2 come from cellular2D's own block and network, so they
+// are cellular2D's, bit for bit; the cells are then found by their distances
+// (cellular-first.glsl). Cells are offsets from P's cell, in [-1, 1]^2 here.
 #include "cellular2D.glsl"
 #include "cellular-point2D.glsl"
 #include "cellular-first.glsl"

@@ -2,10 +2,10 @@
 // second-nearest feature points, and where a given cube's feature point lies. Shared by
 // cellular3DCell, cellular3DEdge and cellular3DGrad.
 //
-// The squared distances come from cellular3D's own row helper, so the F1 and F2 found
-// here are cellular3D's, bit for bit, wherever F1 is within the bound of
-// cellular-outside.glsl; elsewhere the shell of cubes two away is searched too, so F1 is
-// proven exact at every jitter. Cells are offsets from P's cube, in [-2, 2]^3.
+// The squared distances and F1, F2 come from cellular3D's own block and network, the cubes
+// then found by their distances (cellular-first.glsl), so F1 and F2 are cellular3D's, bit
+// for bit, wherever F1 is within the bound of cellular-outside.glsl; elsewhere the shell
+// of cubes two away is searched too, so F1 is proven exact at every jitter. Cells are offsets from P's cube, in [-2, 2]^3.
 #include "cellular3D.glsl"
 #include "cellular-point3D.glsl"
 #include "cellular-outside.glsl"

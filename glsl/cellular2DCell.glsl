@@ -11,7 +11,7 @@
 //   value    x: a value in [0, 1) fixed per cell of the nearest point, y: of the second;
 //            one of 289 levels, permute(h) / 289 for the cell's hash h (the hash its
 //            point's offset also comes from). Colour cells flat, or index per-cell data.
-// Cost: cellular2D plus a scalar pass that keeps two cell indices, and two more hashes.
+// Cost: cellular2D plus a scan for the two cells by their distances, and two more hashes.
 // Precision: the positions are floor(P) + a small offset, rounded once: exact to the
 // float32 spacing at |P| (1/128 near 1e5).
 #include "cellular-nearest2D.glsl"

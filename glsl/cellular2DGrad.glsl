@@ -12,7 +12,7 @@
 // of length 1; it jumps across cell borders, where F is not differentiable. At a feature
 // point itself (F = 0) it is not defined; this returns a zero vector there.
 // Use: bump mapping and normals, e.g. normalize(vec3(-strength * gradF1, 1.0)).
-// Cost: cellular2D plus a scalar pass that keeps two cell indices, and two more points.
+// Cost: cellular2D plus a scan for the two cells by their distances, and two more points.
 #include "cellular-nearest2D.glsl"
 #ifndef CELLULAR_2D_GRAD_GLSL
 #define CELLULAR_2D_GRAD_GLSL

@@ -15,7 +15,7 @@
 // of length 1; it jumps across cell borders, where F is not differentiable. At a feature
 // point itself (F = 0) it is not defined; this returns a zero vector there.
 // Use: normals of displaced surfaces, e.g. n - strength * (gradF1 - dot(gradF1, n) * n).
-// Cost: cellular3D plus a scalar pass that keeps two cube indices, and two more points.
+// Cost: cellular3D plus a scan for the two cubes by their distances, and two more points.
 #include "cellular-nearest3D.glsl"
 #ifndef CELLULAR_3D_GRAD_GLSL
 #define CELLULAR_3D_GRAD_GLSL
