@@ -36,7 +36,7 @@ function noiseReason(noise, key) {
     if (key === 'minkowski' && noise.metric !== 'minkowski') return 'the exponent of the Minkowski metric: choose metric minkowski';
   }
   if (key === 'smoothness' && catalogue[variant].parameter !== 'smoothness') {
-    return `only the smooth F1 functions (${Object.keys(catalogue).filter((name) => catalogue[name].parameter === 'smoothness').join(' and ')}) take a smoothness`;
+    return `only the smooth F1 functions (${Object.keys(catalogue).filter((name) => catalogue[name].parameter === 'smoothness' && catalogue[name].role !== 'configurable').join(' and ')}) take a smoothness`;
   }
   if (FRACTAL.includes(key) && noise.fractal === 'none') return 'only a fractal sum has octaves, lacunarity and gain: choose fbm or ridged';
   return null;

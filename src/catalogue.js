@@ -71,6 +71,8 @@ const QUADRANT_2 = block(0, 1, true, 1, EXACT_2X2);
 const OCTANT_2 = block(0, 1, true, 1, EXACT_2X2X2);
 // Smooth F1's block: every point it leaves out is at least 2.07 from P (README: the error bound).
 const SMOOTH_5 = block(-2, 2);
+// The configurable 3D smooth F1's: one shell more where F1 exceeds the bound (Manhattan and Minkowski reach past 2.07).
+const SMOOTH_5_MANHATTAN = block(-2, 2, false, 1);
 /** The brute force's block: enough for F1 and F2 of every layout at every jitter (see glsl/cellular2DBruteForce.glsl). */
 export const BRUTE_FORCE_BLOCK = block(-2, 2);
 
@@ -111,14 +113,14 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   // 4D: cellular3D's layout with a w offset, exact in F1 by a ring where needed (loops, 3D over time).
   cellular4D: entry({ dimension: 4, points: 'centred', block: EXACT_3, defaultJitter: 1 }),
   // Smooth F1 over cellular2D's and cellular3D's points: the smooth minimum over the 5x5 (5x5x5) cells.
-  cellular2DSmooth: entry({ dimension: 2, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness' }),
-  cellular3DSmooth: entry({ dimension: 3, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness' }),
+  cellular2DSmooth: entry({ dimension: 2, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness', configurable: 'cellularPeriodic2DSmooth' }),
+  cellular3DSmooth: entry({ dimension: 3, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness', configurable: 'cellularPeriodic3DSmooth' }),
   // Blender's N-Sphere Radius over cellular2D's and cellular3D's points: the nearest point's own nearest neighbour.
   cellular2DSphereRadius: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'float', value: 'sphere radius' }),
   cellular3DSphereRadius: entry({ dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', value: 'sphere radius' }),
   // F1, F2 and F3 over cellular2D's and cellular3D's points, from their 3x3 (3x3x3) blocks.
-  cellular2DF3: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3' }),
-  cellular3DF3: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3' }),
+  cellular2DF3: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3', configurable: 'cellularPeriodic2DF3' }),
+  cellular3DF3: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3', configurable: 'cellularPeriodic3DF3' }),
   // A 2D search whose points sit off the plane, to look like a slice of 3D noise.
   cellularSlice2D: entry({ dimension: 2, points: 'slice', block: BLOCK_3, defaultJitter: 1 }),
   // Configurable counterparts: period and seed as arguments, the metric as a macro.
@@ -133,6 +135,12 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   // The edge distances tiled and seeded: Euclidean only (the border is the perpendicular bisector).
   cellularPeriodic2DEdge: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', euclideanOnly: true }),
   cellularPeriodic3DEdge: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', euclideanOnly: true }),
+  // Smooth F1 tiled and seeded, under every metric: the 5x5 (5x5x5) cells, and in 3D the shell three away where F1 may lie there.
+  cellularPeriodic2DSmooth: entry({ role: 'configurable', dimension: 2, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness' }),
+  cellularPeriodic3DSmooth: entry({ role: 'configurable', dimension: 3, points: 'centred', block: SMOOTH_5_MANHATTAN, defaultJitter: 1, returns: 'float', parameter: 'smoothness' }),
+  // F1, F2 and F3 tiled and seeded, under every metric: the configurable pair's search, keeping three.
+  cellularPeriodic2DF3: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'vec3' }),
+  cellularPeriodic3DF3: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3_MANHATTAN, defaultJitter: 1, returns: 'vec3' }),
   // Brute force over cellular2D's and cellular3D's points, for measuring.
   cellular2DBruteForce: entry({ role: 'brute force', dimension: 2, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
   cellular3DBruteForce: entry({ role: 'brute force', dimension: 3, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),

@@ -75,3 +75,12 @@ test.skipIf(installed.error)('a Shadertoy form compiles inside the uniforms and 
   const { status, log } = validate(source);
   expect(status, log).toBe(0);
 });
+
+// The configurable snippets branch on CELLULAR_METRIC (the 3D ones add a shell under Manhattan and Minkowski): each branch compiles in both versions.
+describe.each(['CELLULAR_MANHATTAN', 'CELLULAR_CHEBYSHEV', 'CELLULAR_MINKOWSKI'])('under %s', (metric) => {
+  const configurable = Object.keys(catalogue).filter((name) => catalogue[name].role === 'configurable' && !catalogue[name].euclideanOnly);
+  test.each(configurable.flatMap((name) => ['3.00', '1.00'].map((version) => [name, version])))('%s compiles as GLSL ES %s', (name, version) => {
+    const { status, log } = validate(shader[version](`#define CELLULAR_METRIC ${metric}\n${full[name]}`));
+    expect(status, log).toBe(0);
+  });
+});

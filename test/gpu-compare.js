@@ -135,7 +135,7 @@ export function measure(gpu, variant, input, { jitter, configurable = false, met
   const deltas = new Float64Array(stride);
   const cpuOptions =
     role === 'configurable'
-      ? { ...parameters, ...(metric ? { metric } : {}), ...(minkowski === undefined ? {} : { minkowski }) }
+      ? { ...parameters, ...(metric ? { metric } : {}), ...(minkowski === undefined ? {} : { minkowski }), ...(catalogue[drawn].parameter ? smooth : {}) }
       : takesIntSeed(drawn) && seed !== undefined
         ? { seed }
         : catalogue[drawn].parameter

@@ -30,7 +30,9 @@ describe.each(Object.keys(catalogue))('%s', (name) => {
     const { dimension, returns, role, parameter } = info;
     // A per-call parameter (smoothness) sits between P and jitter, as in the GLSL.
     const plain = [`P: vec${dimension}f`, ...(parameter ? [`${parameter}: f32`] : []), 'jitter: f32'].join(', ');
-    const parameters = role === 'configurable' ? `P: vec${dimension}f, period: vec${dimension}f, seed: f32, jitter: f32, metric: u32, minkowski: f32` : plain;
+    // A configurable one takes period and seed after P, its own parameter, jitter, then the metric.
+    const own = parameter ? `${parameter}: f32, ` : '';
+    const parameters = role === 'configurable' ? `P: vec${dimension}f, period: vec${dimension}f, seed: f32, ${own}jitter: f32, metric: u32, minkowski: f32` : plain;
     const type = { vec2: 'vec2f', vec3: 'vec3f', float: 'f32' }[returns] ?? returns;
     expect(source).toContain(`fn ${name}(${parameters}) -> ${type} {`);
     if (returns.endsWith('Result')) {

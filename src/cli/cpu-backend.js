@@ -14,7 +14,8 @@ const f32 = Math.fround;
 function valueAt({ variant, output, jitter, intSeed, configurable, smoothness = null, fractal }) {
   const reference = cpu[configurable && catalogue[variant].role !== 'configurable' ? catalogue[variant].configurable : variant];
   // A configurable function takes its settings after the point and the jitter; so do an int seed and smooth F1's smoothness.
-  const settings = configurable ?? (intSeed !== undefined ? { seed: intSeed } : smoothness !== null ? { smoothness } : null);
+  const smooth = smoothness !== null ? { smoothness } : null;
+  const settings = configurable ? { ...configurable, ...smooth } : intSeed !== undefined ? { seed: intSeed } : smooth;
   const basis = settings ? (p) => cpu.outputValue(output, reference(p, jitter, settings)) : (p) => cpu.outputValue(output, reference(p, jitter));
   if (!fractal) return basis;
   const { type, ...octaves } = fractal;

@@ -67,9 +67,9 @@ function readIntSeed(name, family, options) {
 /** The names of the options the configurable functions take. */
 const CONFIGURABLE_OPTIONS = ['period', 'seed', 'metric', 'minkowski'];
 
-/** The family and metric code of a configurable function's options, checked. */
-function readConfigurable(name, options) {
-  checkKeys(options, CONFIGURABLE_OPTIONS, name);
+/** The family and metric code of a configurable function's options, checked; `ownOptions` are the function's own, read by the caller. */
+function readConfigurable(name, options, ownOptions = []) {
+  checkKeys(options, [...CONFIGURABLE_OPTIONS, ...ownOptions], name);
   const { dimension } = catalogue[name];
   const { period = Array(dimension).fill(defaults.period), seed = defaults.seed, metric = defaults.metric, minkowski } = options;
   checkPeriod(period, dimension, limits.period, `${name}: period`);
@@ -125,9 +125,9 @@ const RICH = {
 export function richFunction(name) {
   const facts = FACTS.get(name);
   if (facts.role === 'configurable') {
-    // The cell, gradient and edge results have configurable counterparts (the last two Euclidean only).
+    // The cell, gradient, edge and F3 results have configurable counterparts (gradient and edge Euclidean only).
     const compute = RICH[facts.returns];
-    if (![cellularCell, cellularGrad, cellularEdge].includes(compute)) throw new Error(`src/cpu: ${name} is configurable, but only cell, gradient and edge results take period and seed here`);
+    if (facts.value !== null || ![cellularCell, cellularGrad, cellularEdge, cellularF3].includes(compute)) throw new Error(`src/cpu: ${name} is configurable, but only cell, gradient, edge and F3 results take period and seed here`);
     return (point, jitter = facts.defaultJitter, options = {}) => {
       readArguments(facts, point, jitter);
       return compute(Array.from(point), jitter, facts.block, readConfigurable(name, options));
@@ -145,19 +145,21 @@ export function richFunction(name) {
 }
 
 /**
- * The function `name` of a smooth F1 descriptor: P, jitter and { smoothness } to smooth F1.
+ * The function `name` of a smooth F1 descriptor: P, jitter and { smoothness } (configurable:
+ * and period, seed, metric, minkowski) to smooth F1.
  * @param {import('../catalogue.js').CellularFunction} name
  * @returns {(point: import('./types.js').Point2 | import('./types.js').Point3, jitter?: number, options?: import('./types.js').SmoothOptions) => number}
  */
 export function smoothFunction(name) {
   const facts = FACTS.get(name);
+  const configurable = facts.role === 'configurable';
   return (point, jitter = facts.defaultJitter, options = {}) => {
     readArguments(facts, point, jitter);
-    checkKeys(options, ['smoothness'], name);
+    const configured = configurable ? readConfigurable(name, options, ['smoothness']) : (checkKeys(options, ['smoothness'], name), null);
     const { smoothness = defaults.smoothness } = options;
     const { min, max } = limits.smoothness;
     checkNumber(smoothness, `${name}: smoothness`, min, max);
-    return smoothF1(point, jitter, smoothness, facts.block.to);
+    return smoothF1(point, jitter, smoothness, facts.block.to, configured);
   };
 }
 

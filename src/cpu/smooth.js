@@ -2,8 +2,13 @@
 // over the feature points of the cells within `radius` of P's cell, folded in the GLSL's
 // loop order with its float32 rounding (glsl/cellular-smooth.glsl); and, for measuring,
 // the same sum in float64 over any radius and the bound on what the cells beyond leave out.
-import { f32, THREE_SEVENTHS } from './float32.js';
+// The configurable forms (cellularPeriodic2DSmooth/3DSmooth) fold the same way over their
+// tiled, seeded points under their metric, and in 3D the shell three away where F1 may lie.
+import { f32, fract, THREE_SEVENTHS } from './float32.js';
 import { cellOf, cellDelta } from './nearest-cells.js';
+import { compare2, compare3, distance, isMinkowski, EUCLIDEAN, MANHATTAN } from './metric.js';
+import { outsideBound } from './exact-search.js';
+import { catalogue } from '../catalogue.js';
 
 /** The temperature of a smoothness, as cellularSmoothTemperature. */
 const temperature = (smoothness) => Math.max(f32(smoothness * 0.125), f32(1e-30));
@@ -27,6 +32,26 @@ const block = (dimensions, radius) => {
   return BLOCKS.get(key);
 };
 
+/** The cells exactly `radius` away from 0 along some axis, in the GLSL's loop order. */
+export const shellAt = (dimensions, radius) => block(dimensions, radius).filter((c) => Math.max(...c.map(Math.abs)) === radius);
+
+/** The distance under `metric` of a delta, as the configurable functions' cellularMetric and cellularMetricDistance. */
+export const metricLength = (v, metric) => distance(v.length === 2 ? compare2(v[0], v[1], metric) : compare3(v[0], v[1], v[2], metric), metric);
+
+/** The distance under `metric` of a delta in float64, for measuring. */
+function metricLength64(v, metric) {
+  const a = Array.from(v, Math.abs);
+  if (metric === MANHATTAN) return a.reduce((x, y) => x + y);
+  if (isMinkowski(metric)) return a.reduce((x, y) => x + y ** -metric, 0) ** (1 / -metric);
+  return metric === EUCLIDEAN ? Math.hypot(...a) : Math.max(...a);
+}
+
+/** Whether a configurable 3D search also takes the shell three cubes away (cellularPeriodic3D's: Manhattan and Minkowski). */
+export const reachesShellThree = (dimensions, metric) => dimensions === 3 && (metric === MANHATTAN || isMinkowski(metric));
+
+// The bound of cellular-outside.glsl is stated for the 3x3 (3x3x3) block grown by rings.
+const BLOCK_3 = catalogue.cellularPeriodic2D.block;
+
 /** The Euclidean distance of a delta, as the GLSL's sqrt(v.x * v.x + v.y * v.y (+ v.z * v.z)). */
 function length32(v) {
   let squared = f32(v[0] * v[0]);
@@ -36,28 +61,36 @@ function length32(v) {
 
 /**
  * Smooth F1 at P in float32, as the GLSL computes it over the cells within `radius` (2: the
- * functions' 5x5 and 5x5x5 blocks).
+ * functions' 5x5 and 5x5x5 blocks); with `configured`, over a tiled family's points under
+ * its metric, as cellularPeriodic2DSmooth/3DSmooth (3D Manhattan and Minkowski: the shell
+ * three away too where the block's nearest exceeds the bound for it).
  * @param {ArrayLike<number>} p [x, y] or [x, y, z]
  * @param {number} jitter
  * @param {number} smoothness in [0, 1]
  * @param {number} [radius]
+ * @param {{ family: Readonly<import('./families.js').CellFamily>, metric: number } | null} [configured]
  * @returns {number}
  */
-export function smoothF1(p, jitter, smoothness, radius = 2) {
+export function smoothF1(p, jitter, smoothness, radius = 2, configured = null) {
   jitter = f32(jitter);
   smoothness = f32(smoothness);
-  const { pi, pf } = cellOf(p);
+  const { pi, pf } = cellOf(p, configured?.family);
   const t = temperature(smoothness);
+  const distanceOf = configured ? (c) => metricLength(cellDelta(pi, pf, c, jitter, configured.family), configured.metric) : (c) => length32(cellDelta(pi, pf, c, jitter));
   let nearest = 100;
   let sum = 0;
-  for (const c of block(p.length, radius)) {
-    const d = length32(cellDelta(pi, pf, c, jitter));
+  const fold = (c) => {
+    const d = distanceOf(c);
     if (d < nearest) {
       sum = f32(f32(sum * f32(Math.exp(f32(f32(d - nearest) / t)))) + 1);
       nearest = d;
     } else {
       sum = f32(sum + f32(Math.exp(f32(f32(nearest - d) / t))));
     }
+  };
+  block(p.length, radius).forEach(fold);
+  if (configured && reachesShellThree(p.length, configured.metric) && nearest > outsideBound(BLOCK_3, radius - 1, Array.from(p, (v) => fract(f32(v))), jitter)) {
+    shellAt(p.length, radius + 1).forEach(fold);
   }
   return smoothness > 0 ? f32(nearest - f32(t * f32(Math.log(sum)))) : nearest;
 }
@@ -69,12 +102,14 @@ export function smoothF1(p, jitter, smoothness, radius = 2) {
  * @param {number} jitter
  * @param {number} smoothness in (0, 1]
  * @param {number} radius
+ * @param {{ family: Readonly<import('./families.js').CellFamily>, metric: number } | null} [configured] a configurable function's points and metric
  * @returns {{ value: number, F1: number }}
  */
-export function smoothF1Wide(p, jitter, smoothness, radius) {
-  const { pi, pf } = cellOf(p);
+export function smoothF1Wide(p, jitter, smoothness, radius, configured = null) {
+  const { pi, pf } = cellOf(p, configured?.family);
   const t = f32(smoothness * 0.125);
-  const distances = block(p.length, radius).map((c) => Math.hypot(...cellDelta(pi, pf, c, f32(jitter))));
+  const length = configured ? (v) => metricLength64(v, configured.metric) : (v) => Math.hypot(...v);
+  const distances = block(p.length, radius).map((c) => length(cellDelta(pi, pf, c, f32(jitter), configured?.family)));
   const F1 = Math.min(...distances);
   let sum = 0;
   for (const d of distances) sum += Math.exp((F1 - d) / t);

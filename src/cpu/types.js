@@ -201,3 +201,33 @@ export {};
  * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
  * @returns {[number, number, number]} [F1, F2, F3], float32 values
  */
+
+/** @typedef {PeriodicOptions & SmoothOptions} PeriodicSmoothOptions */
+/**
+ * @callback PeriodicSmooth2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicSmoothOptions} [options]
+ * @returns {number} smooth F1 under the metric, float32
+ */
+/**
+ * @callback PeriodicSmooth3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicSmoothOptions} [options]
+ * @returns {number} smooth F1 under the metric, float32
+ */
+/**
+ * @callback PeriodicThreeDistances2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number, number]} [F1, F2, F3] under the metric, float32 values
+ */
+/**
+ * @callback PeriodicThreeDistances3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number, number]} [F1, F2, F3] under the metric, float32 values
+ */

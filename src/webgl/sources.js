@@ -73,7 +73,9 @@ function functionLines(variant, { configurable = false, metric = defaults.metric
   if (role === 'configurable') {
     const period = dimension === 3 ? values.period : `${values.period}.xy`;
     if (metric === 'minkowski') lines.push(`#define CELLULAR_MINKOWSKI_EXPONENT ${floatLiteral(Math.fround(minkowski))}`);
-    lines.push(`#define CELLULAR_METRIC ${metrics[metric]}`, snippets[name], `#define CELLULAR_FUNCTION(P, jitter) ${name}(P, ${period}, ${values.seed}, jitter)`);
+    // The function's own argument (smoothness) comes after period and seed, before jitter.
+    const own = catalogue[name].parameter ? `${values[catalogue[name].parameter]}, ` : '';
+    lines.push(`#define CELLULAR_METRIC ${metrics[metric]}`, snippets[name], `#define CELLULAR_FUNCTION(P, jitter) ${name}(P, ${period}, ${values.seed}, ${own}jitter)`);
   } else if (takesIntSeed(name)) {
     // The seed follows jitter in both entry points, (P, jitter) and (cell, fraction, jitter).
     lines.push(snippets[name], `#define CELLULAR_FUNCTION(P, jitter) ${name}(P, jitter, ${values.intSeed})`, `#define CELLULAR_CELL_FUNCTION(cell, f, jitter) ${name}(cell, f, jitter, ${values.intSeed})`);

@@ -54,7 +54,7 @@ function callOf(variant, { configurable, metric, minkowski = defaults.minkowski 
   if (takesIntSeed(drawn)) return `${drawn}Seeded(P, jitter, cellularView.intSeed)`;
   if (role !== 'configurable') return `${drawn}(P, ${parameter ? `cellularView.${parameter}, ` : ''}jitter)`;
   const period = dimension === 3 ? 'cellularView.period' : 'cellularView.period.xy';
-  return `${drawn}(P, ${period}, cellularView.seed, jitter, ${metrics[metric]}, ${floatLiteral(minkowski)})`;
+  return `${drawn}(P, ${period}, cellularView.seed, ${parameter ? `cellularView.${parameter}, ` : ''}jitter, ${metrics[metric]}, ${floatLiteral(minkowski)})`;
 }
 
 /**
