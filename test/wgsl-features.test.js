@@ -171,6 +171,24 @@ describe.each([
   });
 });
 
+// periodic-smooth-f3.test.js: the configurable smooth F1 and F3 under every metric (Minkowski
+// p = 3 and 1.2), every centre and jitter with its own period and seed; values only, so no tie rule.
+describe.each([
+  ['cellular2DSmooth', 2, 64 * 64],
+  ['cellular3DSmooth', 3, 32 * 32],
+  ['cellular2DF3', 2, 128 * 128],
+  ['cellular3DF3', 3, 64 * 64],
+])('configurable %s in WGSL', (variant, axes, count) => {
+  const taken = [...Object.keys(metrics).map((metric) => ({ metric })), { metric: 'minkowski', minkowski: 1.2 }];
+  const cases = taken.flatMap((options) => CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [options, centre, jitter, SETTINGS[axes][n]])));
+  test.each(cases)('matches the CPU: %o around %d, jitter %d, %o', async (options, centre, jitter, setting) => {
+    const points = pointsAround(Math.abs(centre) + jitter * 100 + axes + 41, axes, centre, count);
+    const smoothness = catalogue[variant].parameter ? (centre === 0 ? 1 : Math.abs(centre) === 289 ? 0.35 : 0.7) : undefined;
+    const label = `${catalogue[variant].configurable} ${options.metric}${options.minkowski ? ` p ${options.minkowski}` : ''} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}${smoothness === undefined ? '' : `, smoothness ${smoothness}`}`;
+    await agree(variant, points, { jitter, configurable: true, ...options, ...setting, smoothness }, label);
+  });
+});
+
 // periodic.test.js: the pattern at P and at P + n × period is the same, bit for bit.
 describe.each([2, 3])('%dD tiles seamlessly in WGSL', (axes) => {
   const variant = axes === 2 ? 'cellular2D' : 'cellular3D';

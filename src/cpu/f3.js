@@ -13,27 +13,30 @@ const BLOCKS = new Map();
 
 /**
  * [F1, F2, F3] at P over the cells within `radius` (1: the functions' 3x3 and 3x3x3 blocks;
- * 3: enough for the true F3, see README, Accuracy).
+ * 3: enough for the true F3, see README, Accuracy); with `configured`, over a tiled family's
+ * points under its metric (for measuring the configurable forms).
  * @param {ArrayLike<number>} p [x, y] or [x, y, z]
  * @param {number} jitter
  * @param {number} [radius]
+ * @param {{ family: Readonly<import('./families.js').CellFamily>, metric: number } | null} [configured]
  * @returns {[number, number, number]}
  */
-export function nearestThree(p, jitter, radius = 1) {
+export function nearestThree(p, jitter, radius = 1, configured = null) {
   const key = `${p.length} ${radius}`;
   if (!BLOCKS.has(key)) BLOCKS.set(key, offsetsWithin(p.length, radius));
-  const { pi, pf } = cellOf(p);
+  const { pi, pf } = cellOf(p, configured?.family);
   const F = [Infinity, Infinity, Infinity];
   for (const c of BLOCKS.get(key)) {
-    const v = cellDelta(pi, pf, c, f32(jitter));
+    const v = cellDelta(pi, pf, c, f32(jitter), configured?.family);
     let d = f32(v[0] * v[0]);
     for (let axis = 1; axis < v.length; axis++) d = f32(d + f32(v[axis] * v[axis]));
+    if (configured) d = v.length === 2 ? compare2(v[0], v[1], configured.metric) : compare3(v[0], v[1], v[2], configured.metric);
     if (d < F[0]) F.splice(0, 0, d);
     else if (d < F[1]) F.splice(1, 0, d);
     else if (d < F[2]) F.splice(2, 0, d);
     F.length = 3;
   }
-  return /** @type {[number, number, number]} */ (F.map((d) => f32(Math.sqrt(d))));
+  return /** @type {[number, number, number]} */ (F.map((d) => (configured ? distance(d, configured.metric) : f32(Math.sqrt(d)))));
 }
 
 /**
