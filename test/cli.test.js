@@ -166,6 +166,8 @@ test.each([
   [['-f', 'cellular3DEdge', '--output', 'value', '--fractal', 'fbm', '--lacunarity', '2.5']],
   [['-f', 'cellular2DCell', '--output', 'cell value', '--metric', 'minkowski', '--minkowski', '1.5', '--period', '4,3', '--seed', '5']],
   [['-f', 'cellular3DGrad', '--output', 'shaded', '--period', '5', '--seed', '9', '-z', '0.25']],
+  [['-f', 'cellular2DSmooth', '--smoothness', '0.6', '--metric', 'manhattan', '--period', '4,3', '--seed', '5']],
+  [['-f', 'cellular3DF3', '--output', 'F3', '--metric', 'minkowski', '--minkowski', '1.2', '--period', '5', '--seed', '9', '-z', '0.25']],
 ])('%j: headless-gl and --cpu agree within one step', (extra) => {
   const args = ['--size', '32x24', '--scale', '1/8', '--offset', '-3,5', ...extra];
   const here = freshFolder();

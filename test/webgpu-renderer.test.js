@@ -110,6 +110,9 @@ const FEATURES = [
   ['cellular2DCell', 'cell value', { configurable: true, metric: 'manhattan' }, { period: [5, 3], seed: 4 }],
   ['cellular3DGrad', 'shaded', { configurable: true, metric: 'euclidean' }, { period: [4, 6, 2], seed: 11 }],
   ['cellular2DEdge', 'value', { configurable: true, metric: 'euclidean' }, { period: [6, 4], seed: 3 }],
+  // The configurable smooth F1 and F3 (every metric).
+  ['cellular2DSmooth', 'value', { configurable: true, metric: 'manhattan' }, { period: [5, 3], seed: 4, smoothness: 0.5 }],
+  ['cellular3DF3', 'F3', { configurable: true, metric: 'minkowski', minkowski: 1.2 }, { period: [4, 6, 2], seed: 11 }],
   ['cellular2DSmooth', 'value', {}, { smoothness: 0.25 }],
   ['cellular3DSmooth', 'value', { fractal: 'fbm' }, { smoothness: 1, octaves: 2 }],
   // Any int32 seed of the integer-hash functions (their WGSL Seeded forms), and 4D at other w.
@@ -136,7 +139,7 @@ function expectedWithFeatures(variant, output, features, parameters, i, j, jitte
   const exponent = features.minkowski === undefined ? {} : { minkowski: features.minkowski };
   const smooth = parameters.smoothness === undefined ? undefined : { smoothness: parameters.smoothness };
   const seeded = parameters.seed === undefined ? undefined : { seed: parameters.seed };
-  const options = features.configurable ? { period: parameters.period, seed: parameters.seed, metric: features.metric, ...exponent } : (smooth ?? seeded);
+  const options = features.configurable ? { period: parameters.period, seed: parameters.seed, metric: features.metric, ...exponent, ...smooth } : (smooth ?? seeded);
   const basis = (p) => outputValue(output, options ? cpu[drawn](p, jitter, options) : cpu[drawn](p, jitter));
   if (!features.fractal) return basis(point);
   const sum = features.fractal === 'fbm' ? cpu.cellularFbm : cpu.cellularRidged;
