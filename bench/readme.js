@@ -204,6 +204,37 @@ ${f3.threshold.toExponential(0)} (largest error).
 ${lines.join('\n')}`;
 }
 
+/** The configurable smooth F1 and F3 under each metric: the bound carried over, and the errors measured (configurable-accuracy.json). */
+function configurableText() {
+  const measured = readResults('configurable-accuracy.json');
+  const smooth = ['| function | metric | smoothness | points | error > ' + measured.threshold.toExponential(0) + ' | largest error | largest proven bound |', '|---|---|---|---|---|---|---|'];
+  for (const r of measured.smooth) smooth.push(`| \`${r.variant}\` | ${r.metric} | ${r.smoothness} | ${r.points.toLocaleString('en')} | ${percent(r.wrong, r.points)} | ${exponent(r.maxError)} | ${exponent(r.maxBound)} |`);
+  const f3 = ['| function | metric | points | truth: cells within | F1 · F2 · F3 wrong (largest error) |', '|---|---|---|---|---|'];
+  for (const r of measured.f3) f3.push(`| \`${r.variant}\` | ${r.metric} | ${r.points.toLocaleString('en')} | ${r.truthRadius} | ${r.wrong.map((w, k) => `${percent(w, r.points)} (${exponent(r.maxError[k])})`).join(' · ')} |`);
+  const side = 2 * measured.wideRadius + 1;
+  return `**Smooth F1 and F3 under every metric.** \`cellularPeriodic2DSmooth/3DSmooth\` and
+\`cellularPeriodic2DF3/3DF3\` are the configurable forms (period, seed, metric). Every metric is at
+least the distance along one axis, so the smooth F1 bound above holds under each with F1 the
+metric's: a cell m cells from P's along some axis is still at least bₘ away. In 2D the 5×5 cells
+hold F1 under every metric (F1 ≤ 13/14·2^(1/p) ≤ 1.86 < 2.07), so smoothness 0 is
+\`cellularPeriodic2D\`'s F1 bit for bit. In 3D, Manhattan F1 can reach 2.79 and Minkowski
+13/14·3^(1/p), past the shell three cubes away, so under those two the sum takes that shell too
+where the 5×5×5 cells' nearest distance exceeds cellular-outside.glsl's bound for it (then the sum
+over m starts at 4): smoothness 0 is \`cellularPeriodic3D\`'s F1, by its proof. No sampled point took
+that shell (F1 above 2.07 under Manhattan needs every point of the 8 cubes about a corner at its
+far extreme), so its GPU path is compiled and tested for agreement only where it is not taken.
+F3's forms keep three values over the configurable pair's search, block and rings, so F1 and F2 are
+\`cellularPeriodic2D/3D\`'s bit for bit and F1 is exact by its proof; F2 and F3 can miss a point
+outside the block. Measured at jitter 1, untiled, seed 0, on uniform random points in
+[${measured.range[0]}, ${measured.range[1]})ⁿ (\`bench/configurable-accuracy.js\`): smooth F1 against the same sum over the
+${side}×${side} (${side}×${side}×${side}) cells, F3 against the same search over the cells within the radius given
+(a point beyond is farther than any F3 the search can return: 10/7·n^(1/p) from P):
+
+${smooth.join('\n')}
+
+${f3.join('\n')}`;
+}
+
 /** N-sphere radius: the search it needs, and why that search is exact. */
 function sphereRadiusText() {
   return `**N-sphere radius, exact.** \`cellular2DSphereRadius\` and \`cellular3DSphereRadius\` return Blender's
@@ -338,6 +369,8 @@ ${smoothText()}
 ${sphereRadiusText()}
 
 ${f3Text()}
+
+${configurableText()}
 
 **Precision limits.** For |P| in [2^k, 2^(k+1)), float32 keeps 23 − k bits of \`fract(P)\`, and the
 permutation hash repeats every 289 cells. The integer-hash family (\`…Int\`, WebGL2 only)

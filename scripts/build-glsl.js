@@ -131,7 +131,7 @@ const RESULT_KINDS = { vec3: 'ThreeDistances', float: 'Edge', cellular2DCellResu
 
 /** The type (a callback of src/cpu/types.js) of a catalogue function on the CPU. */
 function cpuType({ role, returns, hash, dimension, parameter, value }) {
-  const configured = parameter === 'smoothness' ? 'Smooth' : returns === 'vec2' ? '' : RESULT_KINDS[returns];
+  const configured = parameter === 'smoothness' ? 'Smooth' : value === 'sphere radius' ? 'SphereRadius' : returns === 'vec2' ? '' : RESULT_KINDS[returns];
   const kind = role === 'configurable' ? `Periodic${configured}` : parameter === 'smoothness' ? 'Smooth' : value === 'sphere radius' ? 'SphereRadius' : returns !== 'vec2' ? RESULT_KINDS[returns] : hash === 'pcg3d' ? 'IntegerDistances' : 'Distances';
   return `${kind}${dimension}D`;
 }

@@ -116,8 +116,8 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   cellular2DSmooth: entry({ dimension: 2, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness', configurable: 'cellularPeriodic2DSmooth' }),
   cellular3DSmooth: entry({ dimension: 3, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness', configurable: 'cellularPeriodic3DSmooth' }),
   // Blender's N-Sphere Radius over cellular2D's and cellular3D's points: the nearest point's own nearest neighbour.
-  cellular2DSphereRadius: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'float', value: 'sphere radius' }),
-  cellular3DSphereRadius: entry({ dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', value: 'sphere radius' }),
+  cellular2DSphereRadius: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'float', value: 'sphere radius', configurable: 'cellularPeriodic2DSphereRadius' }),
+  cellular3DSphereRadius: entry({ dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', value: 'sphere radius', configurable: 'cellularPeriodic3DSphereRadius' }),
   // F1, F2 and F3 over cellular2D's and cellular3D's points, from their 3x3 (3x3x3) blocks.
   cellular2DF3: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3', configurable: 'cellularPeriodic2DF3' }),
   cellular3DF3: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3', configurable: 'cellularPeriodic3DF3' }),
@@ -141,6 +141,9 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   // F1, F2 and F3 tiled and seeded, under every metric: the configurable pair's search, keeping three.
   cellularPeriodic2DF3: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'vec3' }),
   cellularPeriodic3DF3: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3_MANHATTAN, defaultJitter: 1, returns: 'vec3' }),
+  // The n-sphere radius tiled and seeded: Euclidean only, as Blender's (its exactness proof bounds Euclidean distances).
+  cellularPeriodic2DSphereRadius: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', value: 'sphere radius', euclideanOnly: true }),
+  cellularPeriodic3DSphereRadius: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', value: 'sphere radius', euclideanOnly: true }),
   // Brute force over cellular2D's and cellular3D's points, for measuring.
   cellular2DBruteForce: entry({ role: 'brute force', dimension: 2, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
   cellular3DBruteForce: entry({ role: 'brute force', dimension: 3, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
@@ -185,7 +188,7 @@ export const drawnFunction = (variant, configurable) => (configurable ? catalogu
 
 /** Why a configurable function refuses a metric other than Euclidean, or null where it takes every metric. */
 export const euclideanOnlyReason = (/** @type {CellularFunction} */ name) =>
-  catalogue[name].euclideanOnly ? `${name} takes a period and seed but no metric: its ${catalogue[name].returns.endsWith('GradResult') ? 'gradient is' : 'edge distance is'} the Euclidean distance's; metric must be "euclidean"` : null;
+  catalogue[name].euclideanOnly ? `${name} takes a period and seed but no metric: its ${catalogue[name].returns.endsWith('GradResult') ? 'gradient is' : catalogue[name].value === 'sphere radius' ? 'exactness proof is' : 'edge distance is'} the Euclidean distance's; metric must be "euclidean"` : null;
 
 /** Whether a function hashes integer cells, so also takes P as an int cell and a fraction (WebGL2 only). */
 export const takesCells = (/** @type {CellularFunction} */ name) => catalogue[name].hash === 'pcg3d';

@@ -110,9 +110,10 @@ const FEATURES = [
   ['cellular2DCell', 'cell value', { configurable: true, metric: 'manhattan' }, { period: [5, 3], seed: 4 }],
   ['cellular3DGrad', 'shaded', { configurable: true, metric: 'euclidean' }, { period: [4, 6, 2], seed: 11 }],
   ['cellular2DEdge', 'value', { configurable: true, metric: 'euclidean' }, { period: [6, 4], seed: 3 }],
-  // The configurable smooth F1 and F3 (every metric).
+  // The configurable smooth F1 and F3 (every metric) and n-sphere radius (Euclidean).
   ['cellular2DSmooth', 'value', { configurable: true, metric: 'manhattan' }, { period: [5, 3], seed: 4, smoothness: 0.5 }],
   ['cellular3DF3', 'F3', { configurable: true, metric: 'minkowski', minkowski: 1.2 }, { period: [4, 6, 2], seed: 11 }],
+  ['cellular3DSphereRadius', 'value', { configurable: true, metric: 'euclidean' }, { period: [5, 3, 7], seed: 9 }],
   ['cellular2DSmooth', 'value', {}, { smoothness: 0.25 }],
   ['cellular3DSmooth', 'value', { fractal: 'fbm' }, { smoothness: 1, octaves: 2 }],
   // Any int32 seed of the integer-hash functions (their WGSL Seeded forms), and 4D at other w.

@@ -142,8 +142,8 @@ describe.each([
 });
 
 // periodic-cell.test.js: the configurable cell functions under every metric (Minkowski: the
-// nearest two may swap at a near tie, as in the GLSL test), and the gradients and edges
-// (Euclidean only), every centre and jitter with its own period and seed.
+// nearest two may swap at a near tie, as in the GLSL test), and the gradients, edges and
+// n-sphere radii (Euclidean only; periodic-rest.test.js), every centre and jitter with its own period and seed.
 describe.each([
   ['cellular2DCell', 2, 128 * 128],
   ['cellular3DCell', 3, 64 * 64],
@@ -151,6 +151,8 @@ describe.each([
   ['cellular3DGrad', 3, 64 * 64],
   ['cellular2DEdge', 2, 128 * 128],
   ['cellular3DEdge', 3, 32 * 32],
+  ['cellular2DSphereRadius', 2, 128 * 128],
+  ['cellular3DSphereRadius', 3, 32 * 32],
 ])('configurable %s in WGSL', (variant, axes, count) => {
   const taken = catalogue[catalogue[variant].configurable].euclideanOnly ? ['euclidean'] : Object.keys(metrics);
   const cases = taken.flatMap((metric) => CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [metric, centre, jitter, SETTINGS[axes][n]])));
@@ -171,7 +173,7 @@ describe.each([
   });
 });
 
-// periodic-smooth-f3.test.js: the configurable smooth F1 and F3 under every metric (Minkowski
+// periodic-rest.test.js: the configurable smooth F1 and F3 under every metric (Minkowski
 // p = 3 and 1.2), every centre and jitter with its own period and seed; values only, so no tie rule.
 describe.each([
   ['cellular2DSmooth', 2, 64 * 64],

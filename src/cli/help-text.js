@@ -9,17 +9,20 @@ import { MAX_SIDE } from './arguments.js';
 const WIDTH = 80;
 const INDENT = ' '.repeat(24);
 
+// The function list is long: it runs under the option from a narrower margin, to stay on one screen.
+const LIST_INDENT = ' '.repeat(4);
+
 /** Names run into lines no wider than the screen, each line indented under its option. */
-function wrapped(names) {
+function wrapped(names, indent = INDENT) {
   const lines = [];
   let line = '';
   for (const name of names) {
-    if (line && INDENT.length + line.length + 1 + name.length > WIDTH) {
-      lines.push(INDENT + line);
+    if (line && indent.length + line.length + 1 + name.length > WIDTH) {
+      lines.push(indent + line);
       line = name;
     } else line = line ? `${line} ${name}` : name;
   }
-  if (line) lines.push(INDENT + line);
+  if (line) lines.push(indent + line);
   return lines.join('\n');
 }
 
@@ -33,7 +36,7 @@ with headless-gl (the optional npm package "gl", on an X display) when it can,
 else with the CPU reference, which gives the same values.
 
   -f, --function NAME   what to draw (default cellular2D):
-${wrapped(Object.keys(catalogue))}
+${wrapped(Object.keys(catalogue), LIST_INDENT)}
       --output NAME     what a pixel shows (default: F1, or value):
 ${wrapped(quoted(Object.keys(outputs)))}
   -s, --size N|WxH      pixels, up to ${MAX_SIDE} a side (default 512)

@@ -125,9 +125,9 @@ const RICH = {
 export function richFunction(name) {
   const facts = FACTS.get(name);
   if (facts.role === 'configurable') {
-    // The cell, gradient, edge and F3 results have configurable counterparts (gradient and edge Euclidean only).
-    const compute = RICH[facts.returns];
-    if (facts.value !== null || ![cellularCell, cellularGrad, cellularEdge, cellularF3].includes(compute)) throw new Error(`src/cpu: ${name} is configurable, but only cell, gradient, edge and F3 results take period and seed here`);
+    // The cell, gradient, edge, sphere-radius and F3 results have configurable counterparts (gradient, edge and sphere radius Euclidean only).
+    const compute = facts.value === 'sphere radius' ? cellularSphereRadius : RICH[facts.returns];
+    if (![cellularCell, cellularGrad, cellularEdge, cellularSphereRadius, cellularF3].includes(compute)) throw new Error(`src/cpu: ${name} is configurable, but only cell, gradient, edge, sphere-radius and F3 results take period and seed here`);
     return (point, jitter = facts.defaultJitter, options = {}) => {
       readArguments(facts, point, jitter);
       return compute(Array.from(point), jitter, facts.block, readConfigurable(name, options));

@@ -231,3 +231,17 @@ export {};
  * @param {PeriodicOptions} [options]
  * @returns {[number, number, number]} [F1, F2, F3] under the metric, float32 values
  */
+/**
+ * @callback PeriodicSphereRadius2D
+ * @param {Point2} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicOptions} [options] period and seed; metric 'euclidean' only
+ * @returns {number} half the distance from P's nearest point to the point nearest it, float32
+ */
+/**
+ * @callback PeriodicSphereRadius3D
+ * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicOptions} [options] period and seed; metric 'euclidean' only
+ * @returns {number} half the distance from P's nearest point to the point nearest it, float32
+ */

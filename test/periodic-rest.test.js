@@ -3,7 +3,9 @@
 // every metric, period and seed; smoothness 0 is the configurable pair's F1 and F3's F1 and F2
 // are its F1 and F2, bit for bit; F1 is the brute force's; the values tile with the period;
 // the smooth error stays within its per-metric bound against a wide sum; bad options are
-// CellularErrors.
+// CellularErrors. cellularPeriodic2DSphereRadius/3DSphereRadius (period and seed, Euclidean
+// only): the GPU matches the CPU, the radius is half the distance from the nearest point to
+// its nearest neighbour over a wide search, it tiles, and another metric is refused.
 import { afterAll, describe, expect, test } from 'vitest';
 import { metrics } from '../src/index.js';
 import * as cpu from '../src/cpu/index.js';
@@ -13,6 +15,8 @@ import { CellularError } from '../src/checks.js';
 import { SETTINGS } from './periodic-settings.js';
 import { smoothF1Wide, smoothErrorBound, reachesShellThree } from '../src/cpu/smooth.js';
 import { tiledFamily } from '../src/cpu/families.js';
+import { cellDelta, cellOf } from '../src/cpu/nearest-cells.js';
+import { offsetsWithin } from '../src/cpu/smooth.js';
 import { metricCode } from '../src/cpu/metric.js';
 import { randomPoints } from './random.js';
 
@@ -117,5 +121,59 @@ describe.each([
       worstBound = Math.max(worstBound, bound);
     }
     console.log(`${drawn} ${label(options)} smoothness ${smoothness}: ${count} points, max |block − 9-wide| ${worstError.toExponential(2)}, largest proven bound ${worstBound.toExponential(2)}; shell 3 summed at ${shells}`);
+  });
+});
+
+// The n-sphere radius tiled and seeded: Euclidean only, so every centre and jitter with its own period and seed.
+describe.each([
+  ['cellular2DSphereRadius', 'cellularPeriodic2DSphereRadius', 2, 128 * 128],
+  ['cellular3DSphereRadius', 'cellularPeriodic3DSphereRadius', 3, 32 * 32],
+])('configurable %s (%s)', (variant, drawn, axes, count) => {
+  const cases = CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [centre, jitter, SETTINGS[axes][n]]));
+  test.each(cases)('GPU vs CPU around %d, jitter %d, %o', (centre, jitter, setting) => {
+    const points = pointsAround(Math.abs(centre) + jitter * 100 + axes + 53, axes, centre, count);
+    const comparison = compare(webgl2(), variant, points, { jitter, configurable: true, ...setting });
+    const what = `${drawn} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}`;
+    console.log(describeDeltas(what, comparison));
+    expectAgreement(comparison, what, TOLERANCE);
+  });
+
+  test('CPU: the radius is half the distance from the nearest point to its nearest neighbour among the 7-wide (7x7x7) cells about it', () => {
+    const points = pointsAround(axes * 7 + 17, axes, 0, axes === 2 ? 1024 : 256, 100);
+    const around = offsetsWithin(axes, 3).filter((c) => c.some((v) => v !== 0));
+    let worst = 0;
+    for (let k = 0; k < points.length / axes; k++) {
+      const setting = SETTINGS[axes][k % SETTINGS[axes].length];
+      const jitter = k % 2 ? 1 : 0.6;
+      const family = tiledFamily(setting.period, setting.seed);
+      const p = Array.from(points.subarray(k * axes, (k + 1) * axes));
+      const { pi, pf } = cellOf(p, family);
+      const cell = cpu[drawn.replace('SphereRadius', 'Cell')](p, jitter, setting);
+      const A = cell.nearest.map((v, axis) => Math.floor(v) - Math.floor(p[axis]));
+      const a = cellDelta(pi, pf, A, Math.fround(jitter), family);
+      const nearestOther = Math.min(...around.map((c) => Math.hypot(...cellDelta(pi, pf, c.map((v, axis) => v + A[axis]), Math.fround(jitter), family).map((b, axis) => b - a[axis]))));
+      worst = Math.max(worst, Math.abs(cpu[drawn](p, jitter, setting) - nearestOther / 2));
+    }
+    expect(worst, `${drawn}: max |radius - wide search| ${worst.toExponential(2)}`).toBeLessThan(1e-6);
+  });
+
+  test('the radius tiles: P and P + n × period give the same value', () => {
+    for (const setting of SETTINGS[axes]) {
+      for (let k = 0; k < 32; k++) {
+        const p = Array.from({ length: axes }, (_, axis) => (((k * 37 + axis * 11) % 64) / 64) * Math.min(setting.period[axis], 8));
+        const q = p.map((v, axis) => v + (k % 3 === 0 ? -2 : 3) * setting.period[axis]);
+        expect(cpu[drawn](q, 1, setting), `${drawn} at ${p} and ${q}`).toBe(cpu[drawn](p, 1, setting));
+      }
+    }
+  });
+
+  test('a metric other than Euclidean, and a bad period or seed, are CellularErrors, on the CPU and in the WebGL2 helpers', () => {
+    const p = Array(axes).fill(0.5);
+    for (const metric of ['manhattan', 'chebyshev', 'minkowski']) {
+      expect(() => cpu[drawn](p, 1, { metric }), metric).toThrow(/exactness proof is the Euclidean distance's; metric must be "euclidean"/);
+      expect(() => sampler(webgl2(), variant, { configurable: true, metric }), metric).toThrow(CellularError);
+    }
+    for (const options of [{ period: Array(axes).fill(0) }, { seed: 17 }, { smoothness: 0.5 }]) expect(() => cpu[drawn](p, 1, options), JSON.stringify(options)).toThrow(CellularError);
+    expect(() => cpu[drawn](p, 1, { metric: 'euclidean', period: Array(axes).fill(4), seed: 3 })).not.toThrow();
   });
 });
