@@ -2,6 +2,7 @@
 // disable those with the reason as their tooltip, the hash leaves them out (so a shared
 // link never carries a setting that looks live but is not), and a link that sets one is told.
 import { catalogue, takesIntSeed } from '../src/index.js';
+import { euclideanOnlyReason } from '../src/catalogue.js';
 import { NOISE_KEYS } from './settings.js';
 
 const CONFIGURABLE = ['metric', 'minkowski', 'periodX', 'periodY', 'periodZ', 'seed'];
@@ -32,7 +33,7 @@ function noiseReason(noise, key) {
     if (!hasConfigurable(variant)) return `${variant} has no configurable form, which takes the metric, period and seed (${withConfigurable()} have)`;
     if (!noise.configurable) return `only the configurable form (${catalogue[variant].configurable}) takes a metric, period and seed: tick "configurable"`;
     if (key === 'periodZ' && catalogue[variant].dimension !== 3) return `${variant} is 2D: it has no z period`;
-    if ((key === 'metric' || key === 'minkowski') && catalogue[catalogue[variant].configurable].euclideanOnly) return `${catalogue[variant].configurable} is Euclidean only: the edge distance and the gradient are the Euclidean distance's`;
+    if ((key === 'metric' || key === 'minkowski') && catalogue[catalogue[variant].configurable].euclideanOnly) return `${catalogue[variant].configurable} is Euclidean only: ${euclideanOnlyReason(catalogue[variant].configurable).split(': ')[1]}`;
     if (key === 'minkowski' && noise.metric !== 'minkowski') return 'the exponent of the Minkowski metric: choose metric minkowski';
   }
   if (key === 'smoothness' && catalogue[variant].parameter !== 'smoothness') {

@@ -122,7 +122,7 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   cellular2DF3: entry({ dimension: 2, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3', configurable: 'cellularPeriodic2DF3' }),
   cellular3DF3: entry({ dimension: 3, points: 'centred', block: BLOCK_3, defaultJitter: 1, returns: 'vec3', configurable: 'cellularPeriodic3DF3' }),
   // A 2D search whose points sit off the plane, to look like a slice of 3D noise.
-  cellularSlice2D: entry({ dimension: 2, points: 'slice', block: BLOCK_3, defaultJitter: 1 }),
+  cellularSlice2D: entry({ dimension: 2, points: 'slice', block: BLOCK_3, defaultJitter: 1, configurable: 'cellularPeriodicSlice2D' }),
   // Configurable counterparts: period and seed as arguments, the metric as a macro.
   cellularPeriodic2D: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1 }),
   cellularPeriodic3D: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3_MANHATTAN, defaultJitter: 1 }),
@@ -144,6 +144,8 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   // The n-sphere radius tiled and seeded: Euclidean only, as Blender's (its exactness proof bounds Euclidean distances).
   cellularPeriodic2DSphereRadius: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', value: 'sphere radius', euclideanOnly: true }),
   cellularPeriodic3DSphereRadius: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'float', value: 'sphere radius', euclideanOnly: true }),
+  // The slice tiled and seeded: Euclidean only (another metric's F1 reaches past the ring two away).
+  cellularPeriodicSlice2D: entry({ role: 'configurable', dimension: 2, points: 'slice', block: EXACT_3, defaultJitter: 1, euclideanOnly: true }),
   // Brute force over cellular2D's and cellular3D's points, for measuring.
   cellular2DBruteForce: entry({ role: 'brute force', dimension: 2, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
   cellular3DBruteForce: entry({ role: 'brute force', dimension: 3, points: 'centred', block: BRUTE_FORCE_BLOCK, defaultJitter: 1 }),
@@ -188,7 +190,7 @@ export const drawnFunction = (variant, configurable) => (configurable ? catalogu
 
 /** Why a configurable function refuses a metric other than Euclidean, or null where it takes every metric. */
 export const euclideanOnlyReason = (/** @type {CellularFunction} */ name) =>
-  catalogue[name].euclideanOnly ? `${name} takes a period and seed but no metric: its ${catalogue[name].returns.endsWith('GradResult') ? 'gradient is' : catalogue[name].value === 'sphere radius' ? 'exactness proof is' : 'edge distance is'} the Euclidean distance's; metric must be "euclidean"` : null;
+  catalogue[name].euclideanOnly ? `${name} takes a period and seed but no metric: its ${catalogue[name].returns.endsWith('GradResult') ? 'gradient is' : catalogue[name].value === 'sphere radius' || catalogue[name].points === 'slice' ? 'exactness proof is' : 'edge distance is'} the Euclidean distance's; metric must be "euclidean"` : null;
 
 /** Whether a function hashes integer cells, so also takes P as an int cell and a fraction (WebGL2 only). */
 export const takesCells = (/** @type {CellularFunction} */ name) => catalogue[name].hash === 'pcg3d';

@@ -177,3 +177,41 @@ describe.each([
     expect(() => cpu[drawn](p, 1, { metric: 'euclidean', period: Array(axes).fill(4), seed: 3 })).not.toThrow();
   });
 });
+
+// The slice tiled and seeded: Euclidean only; F1 proven exact by the ring two cells away.
+describe('configurable cellularSlice2D (cellularPeriodicSlice2D)', () => {
+  const drawn = 'cellularPeriodicSlice2D';
+  const cases = CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [centre, jitter, SETTINGS[2][n]]));
+  test.each(cases)('GPU vs CPU around %d, jitter %d, %o', (centre, jitter, setting) => {
+    const points = pointsAround(Math.abs(centre) + jitter * 100 + 67, 2, centre, 128 * 128);
+    const comparison = compare(webgl2(), 'cellularSlice2D', points, { jitter, configurable: true, ...setting });
+    const what = `${drawn} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}`;
+    console.log(describeDeltas(what, comparison));
+    expectAgreement(comparison, what, TOLERANCE);
+  });
+
+  test('CPU: F1 is the brute force\'s at every jitter tried', () => {
+    const points = pointsAround(71, 2, 0, 4096, 100);
+    for (let k = 0; k < 4096; k++) {
+      const setting = SETTINGS[2][k % SETTINGS[2].length];
+      const jitter = [0.3, 0.6, 1][k % 3];
+      const p = Array.from(points.subarray(2 * k, 2 * k + 2));
+      expect(cpu[drawn](p, jitter, setting)[0], `at ${p}`).toBe(cpu.bruteForce(drawn, p, jitter, setting)[0]);
+    }
+  });
+
+  test('the values tile, and a metric or a bad period or seed is a CellularError', () => {
+    for (const setting of SETTINGS[2]) {
+      for (let k = 0; k < 32; k++) {
+        const p = Array.from({ length: 2 }, (_, axis) => (((k * 37 + axis * 11) % 64) / 64) * Math.min(setting.period[axis], 8));
+        const q = p.map((v, axis) => v + (k % 3 === 0 ? -2 : 3) * setting.period[axis]);
+        expect(cpu[drawn](q, 1, setting), `at ${p} and ${q}`).toEqual(cpu[drawn](p, 1, setting));
+      }
+    }
+    for (const metric of ['manhattan', 'chebyshev', 'minkowski']) {
+      expect(() => cpu[drawn]([0.5, 0.5], 1, { metric }), metric).toThrow(/exactness proof is the Euclidean distance's/);
+      expect(() => sampler(webgl2(), 'cellularSlice2D', { configurable: true, metric }), metric).toThrow(CellularError);
+    }
+    for (const options of [{ period: [0, 3] }, { seed: 17 }]) expect(() => cpu[drawn]([0.5, 0.5], 1, options)).toThrow(CellularError);
+  });
+});

@@ -143,7 +143,7 @@ describe.each([
 
 // periodic-cell.test.js: the configurable cell functions under every metric (Minkowski: the
 // nearest two may swap at a near tie, as in the GLSL test), and the gradients, edges and
-// n-sphere radii (Euclidean only; periodic-rest.test.js), every centre and jitter with its own period and seed.
+// n-sphere radii and the slice (Euclidean only; periodic-rest.test.js), every centre and jitter with its own period and seed.
 describe.each([
   ['cellular2DCell', 2, 128 * 128],
   ['cellular3DCell', 3, 64 * 64],
@@ -153,6 +153,7 @@ describe.each([
   ['cellular3DEdge', 3, 32 * 32],
   ['cellular2DSphereRadius', 2, 128 * 128],
   ['cellular3DSphereRadius', 3, 32 * 32],
+  ['cellularSlice2D', 2, 128 * 128],
 ])('configurable %s in WGSL', (variant, axes, count) => {
   const taken = catalogue[catalogue[variant].configurable].euclideanOnly ? ['euclidean'] : Object.keys(metrics);
   const cases = taken.flatMap((metric) => CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [metric, centre, jitter, SETTINGS[axes][n]])));

@@ -76,7 +76,7 @@ function readConfigurable(name, options, ownOptions = []) {
   checkInteger(seed, `${name}: seed`, limits.seed);
   checkChoice(metric, metrics, 'metric');
   if (metric !== 'euclidean' && euclideanOnlyReason(name)) throw new CellularError(euclideanOnlyReason(name));
-  return { family: tiledFamily(period, seed), metric: metricCode(metric, checkMinkowski(metric, minkowski, name)) };
+  return { family: tiledFamily(period, seed, catalogue[name].points === 'slice'), metric: metricCode(metric, checkMinkowski(metric, minkowski, name)) };
 }
 
 /**

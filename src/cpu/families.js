@@ -101,12 +101,13 @@ export function familyOf(name) {
  * configurable functions' points.
  * @param {number[]} period per axis
  * @param {number} seed
+ * @param {boolean} [lifted] 2D points also off the plane by the z offset (cellularPeriodicSlice2D's)
  * @returns {Readonly<CellFamily>}
  */
-export function tiledFamily(period, seed) {
+export function tiledFamily(period, seed, lifted = false) {
   // One call after another usually asks for the same tiling: keep the last one.
-  const key = `${period} ${seed}`;
-  if (key !== lastTiling.key) lastTiling = { key, family: family({ hash: TILED, period: [...period, 289, 289].slice(0, 3), seed }) };
+  const key = `${period} ${seed} ${lifted}`;
+  if (key !== lastTiling.key) lastTiling = { key, family: family({ hash: TILED, lifted, period: [...period, 289, 289].slice(0, 3), seed }) };
   return lastTiling.family;
 }
 
