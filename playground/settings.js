@@ -21,7 +21,7 @@ export const noiseDefaults = (variant) => ({
   variant,
   output: outputsOf(variant)[0],
   jitter: catalogue[variant].defaultJitter,
-  configurable: false, // cellular2D and cellular3D only: their tiling, seeded, metric form
+  configurable: false, // functions with a configurable form: their tiling, seeded (and metric) form
   smoothness: libraryDefaults.smoothness, // the smooth F1 functions only
   metric: 'euclidean',
   minkowski: libraryDefaults.minkowski, // with the Minkowski metric only

@@ -36,7 +36,7 @@ export const settingMeanings = Object.freeze({
   variant: 'the GLSL function drawn',
   output: 'how the function\'s result becomes one value',
   jitter: 'how far each feature point moves from its cell\'s anchor, as a fraction of the most its layout allows; 0: a regular grid',
-  configurable: 'draw the configurable form (cellularPeriodic2D or cellularPeriodic3D), which takes a metric, a period and a seed',
+  configurable: 'draw the function\'s configurable form (cellularPeriodic…), which takes a period, a seed and, where its formula allows, a metric',
   metric: 'the distance measure of the configurable form, chosen when the shader is built',
   minkowski: 'the exponent p of the Minkowski metric: 1 is Manhattan, 2 Euclidean, and it tends to Chebyshev as p grows',
   smoothness: 'smooth F1\'s smoothness: 0 is F1 itself, 1 rounds off the creases where two points are equally near',
