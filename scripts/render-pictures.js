@@ -161,6 +161,20 @@ const pictures = {
       ],
     ];
   },
+  // The configurable smooth F1 (Manhattan, smoothness 0.5), F3 (Chebyshev), n-sphere radius and slice, each a 4 × 4 tile
+  // seed 3 drawn over two tiles with the seams marked.
+  'configurable-rest.png': () => {
+    const tiled = (variant, output, extra = {}, params = {}) => drawn({ variant, output, configurable: true, ...extra }, { period: CELL_PERIOD, seed: 3, scale: (2 * CELL_PERIOD[0]) / PANEL, ...params });
+    const seams = (grey) => withGrid(grey, PANEL / 2, PANEL / 2);
+    return [
+      [
+        seams(stretched(tiled('cellular2DSmooth', 'value', { metric: 'manhattan' }, { smoothness: 0.5 }))),
+        seams(stretched(tiled('cellular2DF3', 'F3', { metric: 'chebyshev' }))),
+        seams(stretched(tiled('cellular2DSphereRadius', 'value'))),
+        seams(stretched(tiled('cellularSlice2D', 'F1'))),
+      ],
+    ];
+  },
   // 4D. Top: a loop, (z, w) on a circle of radius LOOP_RADIUS at 0, 1/4, 1/2, 3/4 and 1 turn:
   // the last panel is the first. Bottom: 3D noise changing in time, w = 0 to 1 at z = 0.5.
   'animation-4d.png': () => [
