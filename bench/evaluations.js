@@ -10,7 +10,7 @@ export function callOf(name) {
   const { dimension, returns, role, parameter } = catalogue[name];
   const point = { 2: 'P', 3: 'vec3(P, u_z)', 4: 'vec4(P, u_z, 0.5 * u_z)' }[dimension];
   // Smooth F1 at smoothness 0.5: the cost does not depend on it.
-  const extra = role === 'configurable' ? `vec${dimension}(289.0), 0.0, ` : parameter ? '0.5, ' : '';
+  const extra = (role === 'configurable' ? `vec${dimension}(289.0), 0.0, ` : '') + (parameter ? '0.5, ' : '');
   const call = `${name}(${point}, ${extra}u_jitter)`;
   if (returns === 'vec3') return `dot(${call}, vec3(1.0))`;
   return returns === 'vec2' ? `dot(${call}, vec2(1.0))` : returns === 'float' ? call : `cellularBenchSum(${call})`;

@@ -33,6 +33,13 @@ export const CASES = [
   ['cellularPeriodic3DCell ÷ cellularPeriodic3D', 'cellularPeriodic3DCell', [], 'cellularPeriodic3D', []],
   ['cellularPeriodic2DEdge ÷ cellularPeriodic2D', 'cellularPeriodic2DEdge', [], 'cellularPeriodic2D', []],
   ['cellularPeriodic2DGrad ÷ cellularPeriodic2D', 'cellularPeriodic2DGrad', [], 'cellularPeriodic2D', []],
+  ['cellularPeriodic2DSmooth ÷ cellular2DSmooth', 'cellularPeriodic2DSmooth', [], 'cellular2DSmooth', []],
+  ['cellularPeriodic3DSmooth ÷ cellular3DSmooth', 'cellularPeriodic3DSmooth', [], 'cellular3DSmooth', []],
+  ['cellularPeriodic2DF3 ÷ cellular2DF3', 'cellularPeriodic2DF3', [], 'cellular2DF3', []],
+  ['cellularPeriodic3DF3 ÷ cellular3DF3', 'cellularPeriodic3DF3', [], 'cellular3DF3', []],
+  ['cellularPeriodic2DSphereRadius ÷ cellular2DSphereRadius', 'cellularPeriodic2DSphereRadius', [], 'cellular2DSphereRadius', []],
+  ['cellularPeriodic3DSphereRadius ÷ cellular3DSphereRadius', 'cellularPeriodic3DSphereRadius', [], 'cellular3DSphereRadius', []],
+  ['cellularPeriodicSlice2D ÷ cellularSlice2D', 'cellularPeriodicSlice2D', [], 'cellularSlice2D', []],
 ];
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
