@@ -142,8 +142,8 @@ describe.each([
 });
 
 // periodic-cell.test.js: the configurable cell functions under every metric (Minkowski: the
-// nearest two may swap at a near tie, as in the GLSL test), and the gradients and edges
-// (Euclidean only), every centre and jitter with its own period and seed.
+// nearest two may swap at a near tie, as in the GLSL test), and the gradients, edges and
+// n-sphere radii and the slice (Euclidean only; periodic-rest.test.js), every centre and jitter with its own period and seed.
 describe.each([
   ['cellular2DCell', 2, 128 * 128],
   ['cellular3DCell', 3, 64 * 64],
@@ -151,6 +151,9 @@ describe.each([
   ['cellular3DGrad', 3, 64 * 64],
   ['cellular2DEdge', 2, 128 * 128],
   ['cellular3DEdge', 3, 32 * 32],
+  ['cellular2DSphereRadius', 2, 128 * 128],
+  ['cellular3DSphereRadius', 3, 32 * 32],
+  ['cellularSlice2D', 2, 128 * 128],
 ])('configurable %s in WGSL', (variant, axes, count) => {
   const taken = catalogue[catalogue[variant].configurable].euclideanOnly ? ['euclidean'] : Object.keys(metrics);
   const cases = taken.flatMap((metric) => CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [metric, centre, jitter, SETTINGS[axes][n]])));
@@ -168,6 +171,24 @@ describe.each([
     const swapped = swappedTies(comparison, points, axes, catalogue[variant].configurable, { jitter, metric, minkowski: 3, ...setting });
     console.log(`WGSL ${label}: cells named the other way round at ${swapped.count} near ties (F2 - F1 <= ${TIE})`);
     expect(swapped.other, label).toBe(0);
+  });
+});
+
+// periodic-rest.test.js: the configurable smooth F1 and F3 under every metric (Minkowski
+// p = 3 and 1.2), every centre and jitter with its own period and seed; values only, so no tie rule.
+describe.each([
+  ['cellular2DSmooth', 2, 64 * 64],
+  ['cellular3DSmooth', 3, 32 * 32],
+  ['cellular2DF3', 2, 128 * 128],
+  ['cellular3DF3', 3, 64 * 64],
+])('configurable %s in WGSL', (variant, axes, count) => {
+  const taken = [...Object.keys(metrics).map((metric) => ({ metric })), { metric: 'minkowski', minkowski: 1.2 }];
+  const cases = taken.flatMap((options) => CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [options, centre, jitter, SETTINGS[axes][n]])));
+  test.each(cases)('matches the CPU: %o around %d, jitter %d, %o', async (options, centre, jitter, setting) => {
+    const points = pointsAround(Math.abs(centre) + jitter * 100 + axes + 41, axes, centre, count);
+    const smoothness = catalogue[variant].parameter ? (centre === 0 ? 1 : Math.abs(centre) === 289 ? 0.35 : 0.7) : undefined;
+    const label = `${catalogue[variant].configurable} ${options.metric}${options.minkowski ? ` p ${options.minkowski}` : ''} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}${smoothness === undefined ? '' : `, smoothness ${smoothness}`}`;
+    await agree(variant, points, { jitter, configurable: true, ...options, ...setting, smoothness }, label);
   });
 });
 
