@@ -67,6 +67,8 @@ const CORNER_2 = block(0, 1, false, 0, EXACT_2X2X2);
 // Exact: one ring more where needed (two for Manhattan 3D, whose F1 reaches farther).
 const EXACT_3 = block(-1, 1, false, 1);
 const EXACT_3_MANHATTAN = block(-1, 1, false, 2);
+// 4D under Manhattan reaches 3.71: up to the shell four away (README, Accuracy: argument 1).
+const EXACT_4D_MANHATTAN = block(-1, 1, false, 3);
 const QUADRANT_2 = block(0, 1, true, 1, EXACT_2X2);
 const OCTANT_2 = block(0, 1, true, 1, EXACT_2X2X2);
 // Smooth F1's block: every point it leaves out is at least 2.07 from P (README: the error bound).
@@ -109,7 +111,7 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   cellular2x2ExactInt: entry({ dimension: 2, hash: 'pcg3d', points: 'centred', block: QUADRANT_2, defaultJitter: EXACT_2X2 }),
   cellular2x2x2ExactInt: entry({ dimension: 3, hash: 'pcg3d', points: 'centred', block: OCTANT_2, defaultJitter: EXACT_2X2X2 }),
   // 4D: cellular3D's layout with a w offset, exact in F1 by a ring where needed (loops, 3D over time).
-  cellular4D: entry({ dimension: 4, points: 'centred', block: EXACT_3, defaultJitter: 1 }),
+  cellular4D: entry({ dimension: 4, points: 'centred', block: EXACT_3, defaultJitter: 1, configurable: 'cellularPeriodic4D' }),
   // Smooth F1 over cellular2D's and cellular3D's points: the smooth minimum over the 5x5 (5x5x5) cells.
   cellular2DSmooth: entry({ dimension: 2, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness' }),
   cellular3DSmooth: entry({ dimension: 3, points: 'centred', block: SMOOTH_5, defaultJitter: 1, returns: 'float', parameter: 'smoothness' }),
@@ -124,6 +126,7 @@ export const catalogue = /* @__PURE__ */ Object.freeze({
   // Configurable counterparts: period and seed as arguments, the metric as a macro.
   cellularPeriodic2D: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1 }),
   cellularPeriodic3D: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3_MANHATTAN, defaultJitter: 1 }),
+  cellularPeriodic4D: entry({ role: 'configurable', dimension: 4, points: 'centred', block: EXACT_4D_MANHATTAN, defaultJitter: 1 }),
   // The cell identity under every metric: the configurable pair's search, keeping the cells.
   cellularPeriodic2DCell: entry({ role: 'configurable', dimension: 2, points: 'centred', block: EXACT_3, defaultJitter: 1, returns: 'cellular2DCellResult' }),
   cellularPeriodic3DCell: entry({ role: 'configurable', dimension: 3, points: 'centred', block: EXACT_3_MANHATTAN, defaultJitter: 1, returns: 'cellular3DCellResult' }),

@@ -47,7 +47,7 @@ const RENDER_KEYS = ['scale', 'offset', 'jitter', 'z', 'w', 'contrast', 'invert'
  * @property {number} contrast
  * @property {boolean} invert
  * @property {unknown} target null where left out
- * @property {{ period: number[], seed: number, smoothness: number, octaves: number, lacunarity: number, gain: number }} values
+ * @property {{ period: number[], periodW: number, seed: number, smoothness: number, octaves: number, lacunarity: number, gain: number }} values
  *   the features' parameters, defaults filled in
  */
 

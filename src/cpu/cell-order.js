@@ -6,8 +6,10 @@
 import { EUCLIDEAN, CHEBYSHEV } from './metric.js';
 
 // P's own cell first, then on each ring the side P leans to: for P below its anchor, and above.
-export const CENTRE_OUT_LOW = [0, -1, 1, -2, 2];
-export const CENTRE_OUT_HIGH = [0, 1, -1, 2, -2];
+// Out to 4 cells: the widest search (cellularPeriodic4D's shell four away under Manhattan);
+// a search skips the offsets outside its block.
+export const CENTRE_OUT_LOW = [0, -1, 1, -2, 2, -3, 3, -4, 4];
+export const CENTRE_OUT_HIGH = [0, 1, -1, 2, -2, 3, -3, 4, -4];
 
 // A family's feature points stay within `reach` of their cell's anchor on each axis
 // (families.js: the largest offset there, times jitter), so along an axis on which P is c

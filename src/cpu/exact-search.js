@@ -56,7 +56,7 @@ export function exactSearch(family, metric, cell, fraction, jitter, block, winne
   const over = (b, first) => {
     if (cell.length === 2) return search2D(family, metric, cell[0], cell[1], fraction[0], fraction[1], jitter, b, winners, first);
     if (cell.length === 3) return search3D(family, metric, cell[0], cell[1], cell[2], fraction[0], fraction[1], fraction[2], jitter, b, winners, first);
-    return search4D(family, cell, fraction, jitter, b);
+    return search4D(family, metric, cell, fraction, jitter, b);
   };
   let F = over(block, null);
   const j = f32(jitter);

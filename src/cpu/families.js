@@ -56,7 +56,7 @@ const PCG_DEPTH = [FIVE_SIXTHS, -FIVE_TWELFTHS];
  */
 
 /** @returns {Readonly<CellFamily>} */
-function family({ hash = MOD289, anchor = 0.5, lifted = false, xy = CENTRED, pcgXY = PCG_CENTRED, period = [289, 289, 289], seed = 0 }) {
+function family({ hash = MOD289, anchor = 0.5, lifted = false, xy = CENTRED, pcgXY = PCG_CENTRED, period = [289, 289, 289, 289], seed = 0 }) {
   const reach =
     hash === PCG3D
       ? [pcgXY, pcgXY, PCG_DEPTH].map(([scale, bias]) => Math.max(Math.abs(bias), Math.abs(scale + bias)))
@@ -106,7 +106,7 @@ export function familyOf(name) {
 export function tiledFamily(period, seed) {
   // One call after another usually asks for the same tiling: keep the last one.
   const key = `${period} ${seed}`;
-  if (key !== lastTiling.key) lastTiling = { key, family: family({ hash: TILED, period: [...period, 289, 289].slice(0, 3), seed }) };
+  if (key !== lastTiling.key) lastTiling = { key, family: family({ hash: TILED, period: [...period, 289, 289, 289].slice(0, 4), seed }) };
   return lastTiling.family;
 }
 

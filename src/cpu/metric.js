@@ -26,10 +26,12 @@ const pow = (x, y) => f32(x ** y);
 // The floor of cellularMinkowski, as float32.
 const FLOOR = f32(1e-30);
 
-/** Minkowski's (ax^p + ay^p + az^p)^(1/p) of magnitudes, each relative to the largest, in the GLSL's order. */
-function minkowski(ax, ay, az, p) {
-  const m = Math.max(ax, ay, az, FLOOR);
-  const sum = az < 0 ? f32(pow(f32(ax / m), p) + pow(f32(ay / m), p)) : f32(f32(pow(f32(ax / m), p) + pow(f32(ay / m), p)) + pow(f32(az / m), p));
+/** Minkowski's (ax^p + ay^p + az^p + aw^p)^(1/p) of magnitudes (az, aw < 0: none), each relative to the largest, in the GLSL's order. */
+function minkowski(ax, ay, az, p, aw = -1) {
+  const m = Math.max(ax, ay, az, aw, FLOOR);
+  let sum = f32(pow(f32(ax / m), p) + pow(f32(ay / m), p));
+  if (az >= 0) sum = f32(sum + pow(f32(az / m), p));
+  if (aw >= 0) sum = f32(sum + pow(f32(aw / m), p));
   return f32(m * pow(sum, f32(1 / p)));
 }
 
@@ -47,6 +49,14 @@ export function compare3(dx, dy, dz, metric) {
   if (metric === MANHATTAN) return f32(f32(abs(dx) + abs(dy)) + abs(dz));
   if (metric < 0) return minkowski(abs(dx), abs(dy), abs(dz), -metric);
   return Math.max(abs(dx), abs(dy), abs(dz));
+}
+
+/** What the search compares for the 4D vector (dx, dy, dz, dw). */
+export function compare4(dx, dy, dz, dw, metric) {
+  if (metric === EUCLIDEAN) return f32(f32(f32(f32(dx * dx) + f32(dy * dy)) + f32(dz * dz)) + f32(dw * dw));
+  if (metric === MANHATTAN) return f32(f32(f32(abs(dx) + abs(dy)) + abs(dz)) + abs(dw));
+  if (metric < 0) return minkowski(abs(dx), abs(dy), abs(dz), -metric, abs(dw));
+  return Math.max(abs(dx), abs(dy), abs(dz), abs(dw));
 }
 
 /** The distance of a compared value: its square root for Euclidean, itself otherwise. */

@@ -11,7 +11,7 @@
 
 /**
  * @typedef {object} PeriodicOptions
- * @property {[number, number] | [number, number, number]} [period] integers in limits.period, one per axis; untiled (limits.period.max) by default
+ * @property {[number, number] | [number, number, number] | [number, number, number, number]} [period] integers in limits.period, one per axis; untiled (limits.period.max) by default
  * @property {number} [seed] an integer in limits.seed: which of 17 uncorrelated patterns; defaults.seed by default
  * @property {CellularMetric} [metric] defaults.metric by default
  * @property {number} [minkowski] the Minkowski metric's exponent p, in limits.minkowski; defaults.minkowski by default; only with metric 'minkowski'
@@ -74,6 +74,13 @@
 /**
  * @callback Periodic3D
  * @param {Point3} point
+ * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
+ * @param {PeriodicOptions} [options]
+ * @returns {[number, number]} [F1, F2] under the metric, float32 values
+ */
+/**
+ * @callback Periodic4D
+ * @param {Point4} point
  * @param {number} [jitter] in limits.jitter; the catalogue's defaultJitter if left out
  * @param {PeriodicOptions} [options]
  * @returns {[number, number]} [F1, F2] under the metric, float32 values

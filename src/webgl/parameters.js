@@ -54,7 +54,8 @@ export function checkParameters(params, dimension, seedRange = limits.seed) {
   checkInteger(octaves, 'octaves', limits.octaves);
   checkPositive(lacunarity, 'lacunarity');
   checkPositive(gain, 'gain');
-  return { period: [...period, untiled].slice(0, 3), seed, smoothness, octaves, lacunarity, gain };
+  // period holds x, y and z; a 4D function's w period is periodW.
+  return { period: [...period, untiled].slice(0, 3), periodW: dimension === 4 ? period[3] : untiled, seed, smoothness, octaves, lacunarity, gain };
 }
 
 /** The seed range of the program that draws `variant` with these features. */
@@ -63,12 +64,13 @@ export const seedRangeOf = (variant, configurable) => (takesIntSeed(drawnFunctio
 /** The uniform locations of the parameters in `program`. */
 export function parameterLocations(gl, program) {
   const at = (name) => gl.getUniformLocation(program, name);
-  return { period: at('u_period'), seed: at('u_seed'), intSeed: at('u_intSeed'), smoothness: at('u_smoothness'), octaves: at('u_octaves'), lacunarity: at('u_lacunarity'), gain: at('u_gain') };
+  return { period: at('u_period'), periodW: at('u_periodW'), seed: at('u_seed'), intSeed: at('u_intSeed'), smoothness: at('u_smoothness'), octaves: at('u_octaves'), lacunarity: at('u_lacunarity'), gain: at('u_gain') };
 }
 
 /** Sets the checked parameters on the program in use. */
-export function setParameters(gl, locations, { period, seed, smoothness, octaves, lacunarity, gain }) {
+export function setParameters(gl, locations, { period, periodW, seed, smoothness, octaves, lacunarity, gain }) {
   gl.uniform3f(locations.period, period[0], period[1], period[2]);
+  gl.uniform1f(locations.periodW, periodW);
   gl.uniform1f(locations.seed, seed);
   gl.uniform1i(locations.intSeed, seed);
   gl.uniform1f(locations.smoothness, smoothness);

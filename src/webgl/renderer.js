@@ -17,7 +17,7 @@ import { parameterLocations, setParameters } from './parameters.js';
  * @property {number} [contrast=1] with a ramp: the value's contrast about 0.5, at least 0
  * @property {boolean} [invert=false] with a ramp: turn the toned value over (1 − t)
  * @property {import('./float-target.js').FloatTarget | null} [target=null] null: the canvas
- * @property {[number, number] | [number, number, number]} [period] configurable only: integers in [1, 289], one per axis (289: untiled)
+ * @property {[number, number] | [number, number, number] | [number, number, number, number]} [period] configurable only: integers in [1, 289], one per axis (289: untiled)
  * @property {number} [seed=0] configurable: an integer in [0, 16]; the integer-hash functions: any int32
  * @property {number} [octaves=4] fractal only: an integer in [1, 12]
  * @property {number} [lacunarity=2] fractal only: frequency factor between octaves

@@ -15,7 +15,7 @@ const ROW = 1024;
  * @typedef {object} CellularSampler
  * @property {import('../catalogue.js').CellularFunction} variant
  * @property {boolean} cells whether sample() takes integer cells and fractions
- * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array, period?: [number, number] | [number, number, number], seed?: number }) => Float32Array} sample
+ * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array, period?: [number, number] | [number, number, number] | [number, number, number, number], seed?: number }) => Float32Array} sample
  *   points as x, y (2D) pairs, x, y, z (3D) triples or x, y, z, w (4D) quadruples, or, for a sampler made with `cells: true`,
  *   the fractions in [0, 1) of P = cell + fraction with the int32 cells in the same layout;
  *   returns, per point, the floats of the function's result in the order of `floats`

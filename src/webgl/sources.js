@@ -28,7 +28,7 @@ export const vertexSource = HEADER + programTemplates['fullscreen.vert'];
  */
 
 /** Where a program finds the per-draw parameters: the uniforms of glsl/program/parameters.glsl. */
-const UNIFORMS = { period: 'u_period', seed: 'u_seed', intSeed: 'u_intSeed', smoothness: 'u_smoothness', octaves: 'u_octaves', lacunarity: 'u_lacunarity', gain: 'u_gain' };
+const UNIFORMS = { period: 'u_period', periodW: 'u_periodW', seed: 'u_seed', intSeed: 'u_intSeed', smoothness: 'u_smoothness', octaves: 'u_octaves', lacunarity: 'u_lacunarity', gain: 'u_gain' };
 
 
 /**
@@ -71,7 +71,7 @@ function functionLines(variant, { configurable = false, metric = defaults.metric
   const { dimension, role } = catalogue[name];
   const lines = [HEADER];
   if (role === 'configurable') {
-    const period = dimension === 3 ? values.period : `${values.period}.xy`;
+    const period = dimension === 4 ? `vec4(${values.period}, ${values.periodW})` : dimension === 3 ? values.period : `${values.period}.xy`;
     if (metric === 'minkowski') lines.push(`#define CELLULAR_MINKOWSKI_EXPONENT ${floatLiteral(Math.fround(minkowski))}`);
     lines.push(`#define CELLULAR_METRIC ${metrics[metric]}`, snippets[name], `#define CELLULAR_FUNCTION(P, jitter) ${name}(P, ${period}, ${values.seed}, jitter)`);
   } else if (takesIntSeed(name)) {
@@ -214,6 +214,7 @@ function viewLines(view) {
   const values = checkParameters(Object.fromEntries(given.map((key) => [key, key === 'period' && Array.isArray(view.period) ? view.period.slice(0, dimension) : view[key]])), dimension, seedRange);
   const constants = {
     period: `vec3(${values.period.map(floatLiteral).join(', ')})`,
+    periodW: floatLiteral(values.periodW),
     seed: floatLiteral(values.seed),
     intSeed: String(values.seed),
     smoothness: floatLiteral(values.smoothness),
