@@ -40,6 +40,7 @@ const gl = [
   'test/outputs.test.js',
   'test/periodic.test.js',
   'test/periodic-cell.test.js',
+  'test/periodic-4d.test.js',
   'test/reference-code.test.js',
   'test/renderer.test.js',
   'test/smooth.test.js',

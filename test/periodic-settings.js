@@ -16,6 +16,13 @@ export const SETTINGS = {
     { period: [100, 37, 2], seed: 16 },
     { period: [1, 289, 64], seed: 7 },
   ],
+  4: [
+    { period: [3, 5, 7, 2], seed: 0 },
+    { period: [16, 16, 16, 16], seed: 1 },
+    { period: [289, 289, 289, 289], seed: 9 },
+    { period: [100, 37, 2, 289], seed: 16 },
+    { period: [1, 289, 64, 5], seed: 7 },
+  ],
 };
 
 // Tile borders: points whose coordinates lie on a 1/64 grid stay exact in float32 when a
