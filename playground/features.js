@@ -29,7 +29,7 @@ export function octavesDrawn({ octaves, lacunarity }, pixelsPerUnit) {
 /** The draw parameters the noise's features take, on a target of `pixelsPerUnit` pixels per noise unit. */
 export function featureParams(noise, pixelsPerUnit) {
   const { configurable, fractal } = featuresOf(noise);
-  const period = [noise.periodX, noise.periodY, noise.periodZ].slice(0, catalogue[noise.variant].dimension);
+  const period = [noise.periodX, noise.periodY, noise.periodZ, noise.periodW].slice(0, catalogue[noise.variant].dimension);
   return {
     ...(configurable ? { period, seed: noise.seed } : takesIntSeed(noise.variant) ? { seed: noise.intSeed } : {}),
     ...(catalogue[noise.variant].parameter === 'smoothness' ? { smoothness: noise.smoothness } : {}),

@@ -4,7 +4,7 @@
 import { catalogue, takesIntSeed } from '../src/index.js';
 import { NOISE_KEYS } from './settings.js';
 
-const CONFIGURABLE = ['metric', 'minkowski', 'periodX', 'periodY', 'periodZ', 'seed'];
+const CONFIGURABLE = ['metric', 'minkowski', 'periodX', 'periodY', 'periodZ', 'periodW', 'seed'];
 const FRACTAL = ['octaves', 'lacunarity', 'gain'];
 const MOTION = ['z', 'play', 'speed'];
 
@@ -31,7 +31,8 @@ function noiseReason(noise, key) {
   if (CONFIGURABLE.includes(key)) {
     if (!hasConfigurable(variant)) return `${variant} has no configurable form, which takes the metric, period and seed (${withConfigurable()} have)`;
     if (!noise.configurable) return `only the configurable form (${catalogue[variant].configurable}) takes a metric, period and seed: tick "configurable"`;
-    if (key === 'periodZ' && catalogue[variant].dimension !== 3) return `${variant} is 2D: it has no z period`;
+    if (key === 'periodZ' && catalogue[variant].dimension < 3) return `${variant} is 2D: it has no z period`;
+    if (key === 'periodW' && catalogue[variant].dimension !== 4) return `${variant} is ${catalogue[variant].dimension}D: only a 4D function has a w period`;
     if ((key === 'metric' || key === 'minkowski') && catalogue[catalogue[variant].configurable].euclideanOnly) return `${catalogue[variant].configurable} is Euclidean only: the edge distance and the gradient are the Euclidean distance's`;
     if (key === 'minkowski' && noise.metric !== 'minkowski') return 'the exponent of the Minkowski metric: choose metric minkowski';
   }

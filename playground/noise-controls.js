@@ -60,6 +60,7 @@ export function addNoiseControls(settings, noise, { main, parent, titles, prefix
   number(tiling, 'periodX', `period x (${noiseLimits.periodX[1]}: none)`, 1);
   number(tiling, 'periodY', 'period y', 1);
   const periodZ = number(tiling, 'periodZ', 'period z', 1);
+  const periodW = number(tiling, 'periodW', 'period w', 1);
   number(tiling, 'seed', 'seed', 1);
 
   const fractal = parent.addFolder(titles[1]).close();
@@ -82,7 +83,8 @@ export function addNoiseControls(settings, noise, { main, parent, titles, prefix
     refresh() {
       listOutputs();
       tiling.show(Boolean(catalogue[noise.variant].configurable));
-      periodZ.show(catalogue[noise.variant].dimension === 3);
+      periodZ.show(catalogue[noise.variant].dimension >= 3);
+      periodW.show(catalogue[noise.variant].dimension === 4);
       intSeed.show(takesIntSeed(noise.variant));
       for (const [controller, key] of keyed) {
         const reason = reasonOf(key);

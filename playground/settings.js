@@ -11,7 +11,7 @@ export const drawable = Object.keys(catalogue).filter((name) => catalogue[name].
 export const modes = Object.freeze({ single: 'A', split: 'A | B', difference: 'A − B', height: 'height map of A' });
 
 /** The settings that make one noise: A's at the top level, B's in settings.b. */
-export const NOISE_KEYS = Object.freeze(['variant', 'output', 'jitter', 'smoothness', 'configurable', 'metric', 'minkowski', 'periodX', 'periodY', 'periodZ', 'seed', 'intSeed', 'fractal', 'octaves', 'lacunarity', 'gain', 'warp']);
+export const NOISE_KEYS = Object.freeze(['variant', 'output', 'jitter', 'smoothness', 'configurable', 'metric', 'minkowski', 'periodX', 'periodY', 'periodZ', 'periodW', 'seed', 'intSeed', 'fractal', 'octaves', 'lacunarity', 'gain', 'warp']);
 
 /** The ramp an output starts with: a shaded output is lighting, and a colour ramp would make it false colour. */
 export const defaultRamp = (output) => (output === 'shaded' ? 'grey' : 'viridis');
@@ -28,6 +28,7 @@ export const noiseDefaults = (variant) => ({
   periodX: libraryDefaults.period, // the hash's own period: untiled
   periodY: libraryDefaults.period,
   periodZ: libraryDefaults.period,
+  periodW: libraryDefaults.period,
   seed: libraryDefaults.seed,
   intSeed: 0, // the integer-hash functions' seed: any int32
   fractal: 'none',
@@ -71,6 +72,7 @@ export const noiseLimits = Object.freeze({
   periodX: range(libraryLimits.period),
   periodY: range(libraryLimits.period),
   periodZ: range(libraryLimits.period),
+  periodW: range(libraryLimits.period),
   seed: range(libraryLimits.seed),
   intSeed: range(libraryLimits.intSeed),
   octaves: range(libraryLimits.octaves),
@@ -97,7 +99,7 @@ export const limits = Object.freeze({
 });
 
 /** The numbers the renderer takes as integers. */
-export const integers = Object.freeze(['periodX', 'periodY', 'periodZ', 'seed', 'intSeed', 'octaves']);
+export const integers = Object.freeze(['periodX', 'periodY', 'periodZ', 'periodW', 'seed', 'intSeed', 'octaves']);
 
 /** The choices of each setting that is one of a list, by the text the hash stores. */
 export const choices = Object.freeze({

@@ -318,11 +318,14 @@ describe.skipIf(configurable.length === 0)('--seed and --period', () => {
 });
 
 // The options of what issue 13 added: --w of the 4D functions, any int32 --seed of the
-// integer-hash functions, and --fractal over a 4D function: each the same on both paths,
+// integer-hash functions, --fractal over a 4D function and the 4D configurable form's
+// --period, --seed and --metric: each the same on both paths,
 // and each changing the picture.
 describe.each([
   ['cellular4D', ['-z', '0.25', '--w', '0.5'], ['-z', '0.25', '--w', '0.75']],
   ['cellular4D', ['--w', '-3.5', '--fractal', 'ridged', '--octaves', '3'], ['--w', '-3.25', '--fractal', 'ridged', '--octaves', '3']],
+  ['cellular4D', ['--w', '0.5', '--period', '4,3,5,2', '--seed', '3', '--metric', 'manhattan'], ['--w', '0.5', '--period', '4,3,5,2', '--seed', '4', '--metric', 'manhattan']],
+  ['cellular4D', ['--w', '0.5', '--period', '3', '--minkowski', '1.5'], ['--w', '3.5', '--period', '3,3,3,289', '--minkowski', '1.5']],
   ['cellular2DInt', ['--seed', '-2147483648'], ['--seed', '2147483647']],
   ['cellular2x2ExactInt', ['--seed', '12345', '--jitter', '1'], ['--seed', '12346', '--jitter', '1']],
   ['cellular3DInt', ['--seed', '-1', '-z', '0.5'], ['--seed', '2147483647', '-z', '0.5']],

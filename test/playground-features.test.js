@@ -7,10 +7,11 @@ import { defaults, freshSettings } from '../playground/settings.js';
 const PIXELS_PER_UNIT = 48;
 
 test('the configurable form, its metric and its parameters only where the function has one', () => {
-  const tiled = { ...defaults, configurable: true, metric: 'chebyshev', periodX: 6, periodY: 4, periodZ: 3, seed: 5 };
+  const tiled = { ...defaults, configurable: true, metric: 'chebyshev', periodX: 6, periodY: 4, periodZ: 3, periodW: 2, seed: 5 };
   expect(featuresOf({ ...tiled, variant: 'cellular2D' })).toEqual({ configurable: true, metric: 'chebyshev', fractal: null });
   expect(featureParams({ ...tiled, variant: 'cellular2D' }, PIXELS_PER_UNIT)).toEqual({ period: [6, 4], seed: 5 });
   expect(featureParams({ ...tiled, variant: 'cellular3D' }, PIXELS_PER_UNIT)).toEqual({ period: [6, 4, 3], seed: 5 });
+  expect(featureParams({ ...tiled, variant: 'cellular4D' }, PIXELS_PER_UNIT)).toEqual({ period: [6, 4, 3, 2], seed: 5 });
   expect(featuresOf({ ...tiled, variant: 'cellular2x2' })).toEqual({ configurable: false, metric: 'euclidean', fractal: null });
   expect(featureParams({ ...tiled, variant: 'cellular2x2' }, PIXELS_PER_UNIT)).toEqual({});
 });

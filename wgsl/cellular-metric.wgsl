@@ -6,7 +6,7 @@
 // Pass constants: a compiler then drops the other branches, as the GLSL macro does.
 // Euclidean distances are kept squared until the two smallest are known, so it costs two
 // square roots per call, as in the plain functions; Manhattan and Chebyshev need none;
-// Minkowski costs three (2D) or four (3D) pow per point and one division per axis.
+// Minkowski costs three (2D), four (3D) or five (4D) pow per point and one division per axis.
 
 const CELLULAR_EUCLIDEAN: u32 = 0u;
 const CELLULAR_MANHATTAN: u32 = 1u; // |dx| + |dy| + |dz|
@@ -20,6 +20,12 @@ fn cellularMinkowski3D(ax: vec3f, ay: vec3f, az: vec3f, exponent: f32) -> vec3f 
   let m = max(max(max(ax, ay), az), vec3f(1e-30));
   let p = vec3f(exponent);
   return m * pow(pow(ax / m, p) + pow(ay / m, p) + pow(az / m, p), 1.0 / p);
+}
+
+fn cellularMinkowski4D(ax: vec3f, ay: vec3f, az: vec3f, aw: vec3f, exponent: f32) -> vec3f {
+  let m = max(max(max(ax, ay), max(az, aw)), vec3f(1e-30));
+  let p = vec3f(exponent);
+  return m * pow(pow(ax / m, p) + pow(ay / m, p) + pow(az / m, p) + pow(aw / m, p), 1.0 / p);
 }
 
 fn cellularMinkowski2D(ax: vec3f, ay: vec3f, exponent: f32) -> vec3f {
@@ -41,6 +47,13 @@ fn cellularMetric3D(dx: vec3f, dy: vec3f, dz: vec3f, metric: u32, exponent: f32)
   if (metric == CELLULAR_CHEBYSHEV) { return max(max(abs(dx), abs(dy)), abs(dz)); }
   if (metric == CELLULAR_MINKOWSKI) { return cellularMinkowski3D(abs(dx), abs(dy), abs(dz), exponent); }
   return dx * dx + dy * dy + dz * dz;
+}
+
+fn cellularMetric4D(dx: vec3f, dy: vec3f, dz: vec3f, dw: vec3f, metric: u32, exponent: f32) -> vec3f {
+  if (metric == CELLULAR_MANHATTAN) { return abs(dx) + abs(dy) + abs(dz) + abs(dw); }
+  if (metric == CELLULAR_CHEBYSHEV) { return max(max(abs(dx), abs(dy)), max(abs(dz), abs(dw))); }
+  if (metric == CELLULAR_MINKOWSKI) { return cellularMinkowski4D(abs(dx), abs(dy), abs(dz), abs(dw), exponent); }
+  return dx * dx + dy * dy + dz * dz + dw * dw;
 }
 
 // Turns the two smallest compared values into distances.

@@ -15,7 +15,7 @@ import { wgslProgramTemplates } from '../generated/wgsl-program.js';
 // The templates of wgsl/program/ (view.wgsl, point-2d.wgsl, tone.wgsl, render.wgsl, ...).
 const template = (name) => wgslProgramTemplates[name];
 
-/** The uniform buffer's size in bytes (wgsl/program/view.wgsl's CellularView: 18 four-byte words, rounded up to 16 bytes). */
+/** The uniform buffer's size in bytes (wgsl/program/view.wgsl's CellularView: 19 four-byte words, rounded up to 16 bytes). */
 export const VIEW_BYTES = 80;
 
 
@@ -53,7 +53,7 @@ function callOf(variant, { configurable, metric, minkowski = defaults.minkowski 
   const { role, parameter, dimension } = catalogue[drawn];
   if (takesIntSeed(drawn)) return `${drawn}Seeded(P, jitter, cellularView.intSeed)`;
   if (role !== 'configurable') return `${drawn}(P, ${parameter ? `cellularView.${parameter}, ` : ''}jitter)`;
-  const period = dimension === 3 ? 'cellularView.period' : 'cellularView.period.xy';
+  const period = { 2: 'cellularView.period.xy', 3: 'cellularView.period', 4: 'vec4f(cellularView.period, cellularView.periodW)' }[dimension];
   return `${drawn}(P, ${period}, cellularView.seed, jitter, ${metrics[metric]}, ${floatLiteral(minkowski)})`;
 }
 
@@ -138,7 +138,7 @@ export function viewWgsl(view, height) {
   const constant = [
     'const cellularView = CellularView(',
     `  vec2f(${f(view.offset[0])}, ${f(view.offset[1])}), ${f(view.scale)}, ${f(view.jitter)}, ${f(view.z)}, ${f(height)}, ${f(view.contrast)}, ${view.invert ? 1 : 0}u,`,
-    `  vec3f(${[0, 1, 2].map((axis) => f(period[axis] ?? 289)).join(', ')}), ${f(floatSeed)}, ${octaves}, ${f(lacunarity)}, ${f(gain)}, ${f(smoothness)}, ${f(w)}, i32(${intSeed}),`,
+    `  vec3f(${[0, 1, 2].map((axis) => f(period[axis] ?? 289)).join(', ')}), ${f(floatSeed)}, ${octaves}, ${f(lacunarity)}, ${f(gain)}, ${f(smoothness)}, ${f(w)}, i32(${intSeed}), ${f(period[3] ?? 289)},`,
     ');',
   ].join('\n');
   return code.replace('@group(0) @binding(0) var<uniform> cellularView: CellularView;', constant);
@@ -161,5 +161,6 @@ export function viewData({ scale, offset, jitter, z, w, contrast, invert, values
   floats[16] = w;
   // The seed twice: the configurable functions read the float, the integer-hash ones the int32 (any int32 is not a float32).
   new Int32Array(data)[17] = values.seed;
+  floats[18] = values.periodW;
   return data;
 }

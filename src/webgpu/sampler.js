@@ -14,13 +14,13 @@ import { checkGPUDevice } from './checks.js';
 import { createComputePipeline } from './device.js';
 
 const WORKGROUP = 64; // @workgroup_size of wgsl/program/sample.wgsl
-const PARAMS_BYTES = 48; // CellularSampleParams: vec3f period, jitter, count, seed, rowLength, smoothness, intSeed, padding to 16 bytes
+const PARAMS_BYTES = 48; // CellularSampleParams: vec3f period, jitter, count, seed, rowLength, smoothness, intSeed, periodW, padding to 16 bytes
 
 /**
  * @typedef {object} WebGPUCellularSampler
  * @property {import('../catalogue.js').CellularFunction} variant
  * @property {boolean} cells whether sample() takes integer cells and fractions
- * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array, period?: [number, number] | [number, number, number], seed?: number, smoothness?: number }) => Promise<Float32Array>} sample
+ * @property {(points: Float32Array, options?: { jitter?: number, cells?: Int32Array, period?: [number, number] | [number, number, number] | [number, number, number, number], seed?: number, smoothness?: number }) => Promise<Float32Array>} sample
  *   as the WebGL2 sampler's sample(), resolving to the same layout: per point, the floats of
  *   the function's result in the order of `floats`. Bad input throws at once, before any GPU call.
  * @property {readonly string[]} floats the names of the floats returned per point
@@ -39,7 +39,7 @@ export function sampleShaderSource(drawn, { cells, metric, minkowski = defaults.
   const vec = `vec${dimension}`;
   const read = (buffer) => `${vec}${buffer === 'cellularCells' ? 'i' : 'f'}(${Array.from({ length: dimension }, (_, k) => `${buffer}[${dimension}u * n + ${k}u]`).join(', ')})`;
   const point = cells ? `let cell = ${read('cellularCells')};\n  let P = ${read('cellularPoints')};` : `let P = ${read('cellularPoints')};`;
-  const args = [...(cells ? ['cell'] : []), 'P', ...(role === 'configurable' ? [`period${dimension === 2 ? '.xy' : ''}`, 'seed'] : []), ...(parameter ? [`cellularParams.${parameter}`] : []), 'jitter'];
+  const args = [...(cells ? ['cell'] : []), 'P', ...(role === 'configurable' ? [{ 2: 'period.xy', 3: 'period', 4: 'vec4f(period, cellularParams.periodW)' }[dimension], 'seed'] : []), ...(parameter ? [`cellularParams.${parameter}`] : []), 'jitter'];
   if (role === 'configurable') args.push(metrics[metric], floatLiteral(minkowski));
   // An integer-hash function is called through its Seeded form: seed 0 is the unseeded one, bit for bit.
   const seeded = takesIntSeed(drawn);
@@ -109,6 +109,7 @@ function sampler(device, pipeline, code, variant, cells, features) {
     new Uint32Array(params, 24, 1)[0] = columns * WORKGROUP;
     new Float32Array(params, 28, 1)[0] = values.smoothness;
     if (takesIntSeed(variant)) new Int32Array(params, 32, 1)[0] = values.seed;
+    new Float32Array(params, 36, 1)[0] = values.periodW;
     const buffers = [];
     try {
       const pointBuffer = upload(points, usage.STORAGE);

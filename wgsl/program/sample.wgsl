@@ -14,6 +14,7 @@ struct CellularSampleParams {
   rowLength: u32,
   smoothness: f32, // smooth F1's parameter
   intSeed: i32, // the integer-hash functions' int32 seed (their Seeded forms)
+  periodW: f32, // the 4D functions' w period
 }
 
 @group(0) @binding(0) var<storage, read> cellularPoints: array<f32>;

@@ -20,5 +20,6 @@ struct CellularView {
   smoothness: f32, // smooth F1's parameter
   w: f32,
   intSeed: i32,
+  periodW: f32, // the 4D configurable function's w period
 }
 @group(0) @binding(0) var<uniform> cellularView: CellularView;
