@@ -255,7 +255,7 @@ brute force only at a near tie, by the float32 rounding of the points (under 10�
 function that says so rests on one of three arguments:
 
 1. *The ring where needed, a proof* (\`cellular3DCell\`, \`cellular3DEdge\`, \`cellular3DGrad\`,
-   \`cellularPeriodic2D\`, \`cellularPeriodic3D\`, \`cellular2DInt\`, \`cellular3DInt\`, \`cellular4D\`, and the
+   \`cellularPeriodic2D\`, \`cellularPeriodic3D\`, \`cellularPeriodic4D\`, \`cellular2DInt\`, \`cellular3DInt\`, \`cellular4D\`, and the
    four 2×2 Exact searches above their default jitter; the configurable cell, edge and gradient
    forms \`cellularPeriodic2DCell\`/\`3DCell\`, \`…Edge\`, \`…Grad\` run the configurable pair's own
    search, block, rings and bound under every metric they take, so the argument for that pair
@@ -276,6 +276,19 @@ function that says so rests on one of three arguments:
    13/14·n^(1/p): below 2.07 for every p in 2D (at most 1.86), and in 3D for p ≥ 1.37
    (13/14·3^(1/p) ≤ 2.07 ⇔ p ≥ ln 3 / ln(2.0705·14/13)); below that, as under Manhattan, the
    shell three away is checked and added where needed, and 3.07 is never reached (2.79 at p = 1).
+   \`cellularPeriodic4D\` has \`cellular4D\`'s points (x, y and w within r, z within 5/12·jitter)
+   and the same bound for every shell: a cell m or more cells from P's along some axis has
+   its point at least bₘ = m − r − max |Pc| ≥ m − 13/14 away, under every metric. Its F1 is at
+   most the distance to its own cell's point, ‖(13/14, 13/14, 11/12, 13/14)‖ in the metric at
+   worst: 1.85 Euclidean and 13/14 Chebyshev, below b₃ ≥ 2.07, so the shell two away (taken
+   where F1 > b₂) is enough; 3·13/14 + 11/12 = 3.70 Manhattan, past b₃ and b₄ ≥ 3.07 but below
+   b₅ ≥ 4.07, so under Manhattan and Minkowski it checks after shell two whether F1 > b₃ and
+   adds the shell three away, then whether F1 > b₄ and adds the shell four away. Under
+   Minkowski F1 ≤ 13/14·4^(1/p), which is below 2.07 for p ≥ 1.73 and below 3.07 for p ≥ 1.16,
+   so those shells can matter only below these exponents, and 4.07 is never reached for any
+   p ≥ 1. No exponent has to be refused. At 4,096 random points a case (test/periodic-4d.test.js),
+   shell two is taken at about 25% of them under Manhattan at jitter 1 and shells three and four
+   at none: they are a guarantee, and ES 3.00 skips their loops where they are not taken.
    So F1 is proven exact under every exponent of \`limits.minkowski\`, with no walk. For the 2×2 blocks the 4×4 around them is enough:
    there F1 ≤ √Σ(|Pc| + r)², which at the corners of [0, 1/2]ⁿ (where it peaks against the
    bound) stays below the next ring's 2 − r + min |Pc|. The ring costs nothing where it is not
@@ -426,7 +439,9 @@ function blockText({ block, dimension }) {
   const picked = block.quadrant ? (dimension === 2 ? ' by quadrant' : ' by octant') : '';
   if (block.rings === 0) return `${sides(side)}${picked}`;
   const above = block.provenFrom > 0 ? ` above jitter ${jitterText(block.provenFrom)}` : '';
-  return `${sides(side)}${picked}; ${sides(side + 2)}${block.rings > 1 ? ` (${sides(side + 4)})` : ''} where F1 could lie outside${above}`;
+  // The rings after the first are taken only under some metrics: in brackets.
+  const later = Array.from({ length: block.rings - 1 }, (_, ring) => sides(side + 4 + 2 * ring));
+  return `${sides(side)}${picked}; ${sides(side + 2)}${later.length > 0 ? ` (${later.join(', ')})` : ''} where F1 could lie outside${above}`;
 }
 
 /** A jitter as the shortest fraction that gives it (7/12), or as a decimal (0.8). */
