@@ -16,6 +16,7 @@ const CASES = [
   [{ variant: 'cellular3D', output: 'F1', configurable: true, metric: 'chebyshev', fractal: 'ridged' }, { period: [4, 7, 2], seed: 16, octaves: 3, lacunarity: 2, gain: 0.6 }],
   [{ variant: 'cellularSlice2D', output: 'F1', configurable: false, metric: 'euclidean', fractal: 'fbm' }, { octaves: 5, lacunarity: 1.8, gain: 0.45 }],
   [{ variant: 'cellular4D', output: 'F2-F1', configurable: false, metric: 'euclidean', fractal: 'ridged' }, { w: -3.75, octaves: 3, lacunarity: 2, gain: 0.5 }],
+  [{ variant: 'cellular4D', output: 'F1', configurable: true, metric: 'manhattan', fractal: null }, { w: 0.6, period: [4, 3, 5, 2], seed: 6 }],
   [{ variant: 'cellular2DInt', output: 'F1', configurable: false, metric: 'euclidean', fractal: null }, { seed: -2147483648 }],
   [{ variant: 'cellular3DInt', output: 'F1*F2', configurable: false, metric: 'euclidean', fractal: 'fbm' }, { seed: 123456789, octaves: 2, lacunarity: 2, gain: 0.5 }],
 ];

@@ -2,8 +2,10 @@
 // reference under every metric, period and seed; F1 is the brute force's over the 9^4 cells
 // around P (every point that could be nearer under any metric: README, Accuracy, argument 1);
 // the pattern tiles with the period; bad periods, seeds and metrics are CellularErrors.
+import { spawnSync } from 'node:child_process';
 import { afterAll, describe, expect, test } from 'vitest';
-import { metrics } from '../src/index.js';
+import { createCellularRenderer, createFloatTarget, metrics } from '../src/index.js';
+import { cellularPeriodic4D as glsl } from '../src/generated/glsl.js';
 import * as cpu from '../src/cpu/index.js';
 import { catalogue } from '../src/catalogue.js';
 import { CellularError } from '../src/checks.js';
@@ -90,6 +92,42 @@ describe('configurable cellular4D (cellularPeriodic4D)', () => {
     const moved = points.map((v, n) => v + 5 * setting.period[n % 4]);
     const gpu = sampler(webgl2(), 'cellular4D', { configurable: true, metric: 'manhattan' });
     expect(Array.from(gpu.sample(moved, { jitter: 1, ...setting }))).toEqual(Array.from(gpu.sample(points, { jitter: 1, ...setting })));
+  });
+
+  test('the WebGL2 renderer draws what the CPU computes, and a period in w repeats the picture', () => {
+    const gl = webgl2();
+    const setting = { period: [4, 3, 5, 2], seed: 6 };
+    const renderer = createCellularRenderer(gl, { variant: 'cellular4D', output: 'F1', configurable: true, metric: 'chebyshev' });
+    const target = createFloatTarget(gl, 32, 32);
+    // A power-of-two scale keeps every pixel centre exact in float32.
+    const view = { scale: 1 / 8, offset: [3, -2], z: 0.75, jitter: 0.9, target, ...setting };
+    const draw = (w) => {
+      renderer.render({ ...view, w });
+      return Array.from(target.read()).filter((_, n) => n % 4 === 0);
+    };
+    const first = draw(0.25);
+    let max = 0;
+    first.forEach((value, n) => {
+      const p = [((n % 32) + 0.5) / 8 + 3, (Math.floor(n / 32) + 0.5) / 8 - 2, 0.75, 0.25];
+      max = Math.max(max, Math.abs(value - cpu.cellularPeriodic4D(p, 0.9, { metric: 'chebyshev', ...setting })[0]));
+    });
+    console.log(`cellularPeriodic4D chebyshev renderer vs CPU: 1024 pixels, max |Δ| F1 ${max.toExponential(2)}`);
+    expect(max).toBeLessThanOrEqual(TOLERANCE);
+    expect(draw(4.25)).toEqual(first);
+    expect(draw(1.25)).not.toEqual(first);
+    renderer.dispose();
+    target.dispose();
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+  });
+
+  test.each(['CELLULAR_MANHATTAN', 'CELLULAR_CHEBYSHEV', 'CELLULAR_MINKOWSKI'])('compiles under %s as GLSL ES 3.00 and 1.00 (glslangValidator)', (metric) => {
+    const call = 'vec4(cellularPeriodic4D(vec4(1.5), vec4(3.0), 2.0, 0.8), 0.0, 1.0)';
+    for (const [version, main] of [['300 es', `out vec4 color;\nvoid main() { color = ${call}; }`], ['100', `void main() { gl_FragColor = ${call}; }`]]) {
+      const source = `#version ${version}\nprecision highp float;\n#define CELLULAR_METRIC ${metric}\n${glsl}\n${main}\n`;
+      const { status, stdout, error } = spawnSync('glslangValidator', ['--stdin', '-S', 'frag'], { input: source, encoding: 'utf8' });
+      expect(error, 'the test needs glslangValidator (Debian: glslang-tools)').toBeUndefined();
+      expect(status, `${metric}, GLSL ${version}: ${stdout}`).toBe(0);
+    }
   });
 
   test('bad periods, seeds and metrics are CellularErrors, on the CPU and in the WebGL2 sampler', () => {

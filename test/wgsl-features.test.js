@@ -141,6 +141,25 @@ describe.each([
   });
 });
 
+// periodic-4d.test.js: cellularPeriodic4D under every metric (and Minkowski p = 1.1, where the
+// shells three and four away may be checked), every centre and jitter with its own period and
+// seed, 4,096 points; and the same floats at P and P + n × period.
+describe('configurable cellular4D in WGSL', () => {
+  const options4D = [...Object.keys(metrics).map((metric) => ({ metric })), { metric: 'minkowski', minkowski: 1.1 }];
+  const cases = options4D.flatMap((options) => CENTRES.flatMap((centre, n) => [0.6, 1].map((jitter) => [`${options.metric}${options.minkowski ? ` p ${options.minkowski}` : ''}`, centre, jitter, SETTINGS[4][n], options])));
+  test.each(cases)('matches the CPU: %s around %d, jitter %d, %o', async (name, centre, jitter, setting, options) => {
+    const points = pointsAround(Math.abs(centre) + jitter * 100 + 41, 4, centre, 64 * 64);
+    await agree('cellular4D', points, { jitter, configurable: true, ...options, ...setting }, `cellularPeriodic4D ${name} around ${centre}, jitter ${jitter}, period ${setting.period}, seed ${setting.seed}`);
+  });
+  test.each(Object.keys(metrics))('tiles under %s: equal floats at P and P + 5 × period', async (metric) => {
+    const setting = SETTINGS[4][0];
+    const points = new Float32Array(pointsAround(61, 4, 0, 1024, 3).map((v) => Math.round(Math.abs(v) * 64) / 64));
+    const moved = points.map((v, n) => v + 5 * setting.period[n % 4]);
+    const sample = (input) => webgpuSample(browser.page, 'cellular4D', input, { jitter: 1, configurable: true, metric, ...setting });
+    expect(Array.from(await sample(moved))).toEqual(Array.from(await sample(points)));
+  });
+});
+
 // periodic-cell.test.js: the configurable cell functions under every metric (Minkowski: the
 // nearest two may swap at a near tie, as in the GLSL test), and the gradients and edges
 // (Euclidean only), every centre and jitter with its own period and seed.
