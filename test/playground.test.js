@@ -218,6 +218,7 @@ describe.each([
   ['#variant=cellular2D&output=F1&cell=40&warp=0.8&ramp=viridis', {}],
   ['#variant=cellular3D&output=F2-F1&cell=44&z=0.4&warp=0.5&normalise=1&ramp=magma', {}],
   ['#variant=cellular4D&output=F1&cell=40&x=2&y=-1&z=0.5&w=-1.25&ramp=viridis', {}],
+  ['#variant=cellular4D&output=F1&cell=40&z=0.5&w=2.75&ramp=viridis&configurable=1&metric=manhattan&periodX=4&periodY=3&periodZ=5&periodW=2&seed=3', {}],
   ['#variant=cellular2DInt&output=F2-F1&cell=40&intSeed=-123456&ramp=magma', {}],
 ])('the picture of %s', (hash, screen) => {
   test('equals the CPU reference through the same view, levels and ramp', async () => {

@@ -124,6 +124,9 @@ const FEATURES = [
   ['cellular4D', 'F1', {}, { w: 1e4 + 0.5 }],
   ['cellular4D', 'F2-F1', { fractal: 'ridged' }, { w: 0.75, octaves: 3, lacunarity: 2.5, gain: 0.6 }],
   ['cellular4D', 'F1', { fractal: 'fbm' }, { w: -3.5, octaves: 4 }],
+  // cellular4D's configurable form: the w period reaches the shader (the CPU tiles w by it).
+  ['cellular4D', 'F1', { configurable: true, metric: 'manhattan' }, { period: [4, 3, 5, 2], seed: 6, w: 0.25 }],
+  ['cellular4D', 'F2-F1', { configurable: true, metric: 'minkowski', minkowski: 1.5 }, { period: [3, 3, 3, 3], seed: 2, w: 2.75 }],
 ];
 
 /** The CPU's value of one FEATURES case at pixel (i, j). */
