@@ -63,8 +63,8 @@ function misuse(gl: WebGL2RenderingContext) {
   bruteForce('cellular5D', [0.5, 0.5]);
   // @ts-expect-error: snippets are GLSL strings by name
   createLeanRenderer(gl, { variant: 'cellular2D', snippets: [cellular2D] });
-  // @ts-expect-error: a period has one integer per axis, two or three
-  createCellularRenderer(gl, { variant: 'cellular2D', configurable: true }).render({ period: [4, 4, 4, 4] });
+  // @ts-expect-error: a period has one integer per axis, two to four
+  createCellularRenderer(gl, { variant: 'cellular2D', configurable: true }).render({ period: [4, 4, 4, 4, 4] });
   // @ts-expect-error: the Shadertoy form takes a view, not a name
   shadertoySource('cellular2D');
   // @ts-expect-error: points are a Float32Array
@@ -79,8 +79,8 @@ export { fragment, smallest, image, names, defaultJitter, glslName, draw, sample
 
 // The CPU's period is a tuple as well.
 cellularPeriodic2DOnCpu([0.5, 0.5], 1, { period: [4, 4] });
-// @ts-expect-error: one integer per axis, two or three
-cellularPeriodic2DOnCpu([0.5, 0.5], 1, { period: [4, 4, 4, 4] });
+// @ts-expect-error: one integer per axis, two to four
+cellularPeriodic2DOnCpu([0.5, 0.5], 1, { period: [4, 4, 4, 4, 4] });
 
 // WGSL strings and the WebGPU sampler.
 import { wgsl, combineWgsl, fractalWgsl, cellular2D as cellular2DWgsl } from 'webgl-cellular/wgsl';
