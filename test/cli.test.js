@@ -243,7 +243,7 @@ describe('bad arguments exit with code 2, a clear message, and no file', () => {
     [['-f', 'cellular2DInt', '--seed', '2147483648'], /--seed must be an integer in \[-2147483648, 2147483647\], got "2147483648"/],
     [['-f', 'cellular2DInt', '--seed', '1.5'], /--seed must be an integer in \[-2147483648, 2147483647\], got "1.5"/],
     [['-f', 'cellular2DInt', '--period', '4'], /cellular2DInt takes no --period/],
-    [['-f', 'cellular4D', '--seed', '3'], /cellular4D takes no --seed; functions that do: .*cellular2DInt.*cellular3DInt/],
+    [['-f', 'cellular2x2x2', '--seed', '3'], /cellular2x2x2 takes no --seed; functions that do: .*cellular2DInt.*cellular3DInt.*cellular4D/],
     [['--offset', '1e30,0'], /--offset 1e\+30,0 puts this image at \|P\| up to 1e\+30: beyond 8388608 \(2\^23\) float32 keeps no fraction.*within ±262144 /],
     [['--offset', '0,300000'], /float32, which the GPU and the CPU reference compute in, steps by 2\^-5 there, coarser than a pixel \(--scale 0.015625\).*within ±262144 /],
     [['--scale', '1/1024', '--offset', '20000,0'], /within ±16384 /],

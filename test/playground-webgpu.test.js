@@ -67,6 +67,7 @@ test.each([
   ['cellular2DInt F2-F1, seed -2^31', '#variant=cellular2DInt&output=F2-F1&intSeed=-2147483648'],
   ['cellular3DInt F1, seed 123456789, fbm', '#variant=cellular3DInt&intSeed=123456789&fractal=fbm&octaves=3'],
   ['cellular4D ridged F2-F1, 3 octaves, w 2.5', '#variant=cellular4D&output=F2-F1&fractal=ridged&octaves=3&w=2.5'],
+  ['cellularPeriodic4D, Manhattan, tiled in w', '#variant=cellular4D&configurable=1&metric=manhattan&periodX=4&periodY=3&periodZ=5&periodW=2&seed=3&z=0.5&w=2.75'],
 ])('WebGPU draws the picture the WebGL2 canvas shows: %s', async (name, hash) => {
   const { page, errors } = await open(GPU_ARGS, hash);
   const gl = await canvasPixels(page);
