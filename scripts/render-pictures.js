@@ -98,6 +98,7 @@ const SMOOTHNESS = [0, 0.25, 0.5, 1];
 const TILE = { variant: 'cellular2D', output: 'F2-F1', configurable: true };
 const PERIOD = [5, 5];
 const CELL_PERIOD = [4, 4];
+const W_PERIOD = 3; // cellularPeriodic4D's w period in periodic-4d.png
 const FRACTAL = { octaves: 5, lacunarity: 2, gain: 0.5, scale: 1 / 64 };
 const FAR = 4e6; // float32 steps are a quarter cell there
 const PERIODS = 20 * 289; // whole periods of the permutation hash
@@ -167,6 +168,16 @@ const pictures = {
     TURNS.map((turn) => clamped(drawn({ variant: 'cellular4D', output: 'F1' }, { z: LOOP_RADIUS * Math.cos(2 * Math.PI * turn), w: LOOP_RADIUS * Math.sin(2 * Math.PI * turn) }))),
     TURNS.map((w) => clamped(drawn({ variant: 'cellular4D', output: 'F2-F1' }, { z: 0.5, w }))),
   ],
+  // cellularPeriodic4D with a w period of W_PERIOD: a loop in w alone. F1 under Manhattan (top) and
+  // F2 - F1 under Minkowski p = 1.5 (bottom), tiled 4 x 4 in x and y, at w = 0 to W_PERIOD in quarter
+  // periods: the last panel is the first.
+  'periodic-4d.png': () =>
+    [
+      ['F1', { metric: 'manhattan' }, (v) => v / 2],
+      ['F2-F1', { metric: 'minkowski', minkowski: 1.5 }, (v) => v],
+    ].map(([output, metric, level]) =>
+      TURNS.map((turn) => clamped(drawn({ variant: 'cellular4D', output, configurable: true, ...metric }, { period: [4, 4, 289, W_PERIOD], seed: 5, z: 0.5, w: W_PERIOD * turn }), level)),
+    ),
   // Top: float P far out, the integer hash from the same float P, and from cell and fraction.
   // Bottom: cellular2D at 0 and whole periods away, and the integer hash there.
   'precision.png': () =>
