@@ -20,7 +20,7 @@
 // Minkowski five pow a point.
 // Accuracy: F1 is proven exact under every metric at every jitter: where F1 exceeds the bound
 // of cellular-outside.glsl, the shell of cells two away is searched too; under Manhattan,
-// whose F1 reaches 3·13/14 + 11/12 = 3.70, and Minkowski (F1 up to 13/14 · 4^(1/p)), the
+// whose F1 reaches 3 * 13/14 + 11/12 = 3.70, and Minkowski (F1 up to 13/14 * 4^(1/p)), the
 // shells three and four away where F1 still exceeds each bound (README, Accuracy: argument 1).
 // F2 can miss a point two cells away. Under GLSL ES 1.00 (constant trip counts) the shell
 // loops run every time, 625 cells and, under Manhattan or Minkowski, 2401 and 6561 more:

@@ -60,7 +60,7 @@ test('every snippet pasted twice into one WebGL2 shader compiles and links', () 
   // Each result reaches a float through the first output mapping its type has.
   const calls = Object.entries(catalogue).map(([name, { dimension, returns, role, parameter }]) => {
     const P = { 2: 'p', 3: 'vec3(p, 0.5)', 4: 'vec4(p, 0.5, 0.25)' }[dimension];
-    const args = role === 'configurable' ? `${P}, ${dimension === 3 ? 'vec3(7.0)' : 'vec2(7.0)'}` : parameter ? `${P}, 0.5` : P;
+    const args = role === 'configurable' ? `${P}, vec${dimension}(7.0)` : parameter ? `${P}, 0.5` : P;
     return `  sum += ${outputs[results[returns].outputs[0]].glslName}(${name}(${args}));`;
   });
   const fragment = [
