@@ -43,6 +43,7 @@ export const settingMeanings = Object.freeze({
   periodX: 'the tile width in cells; 289, the hash\'s own repeat, is untiled',
   periodY: 'the tile height in cells',
   periodZ: 'the tile depth in cells (3D): a z period loops an animation',
+  periodW: 'the w period in cells (4D): a w period loops an animation in w',
   seed: 'one of the hash\'s 17 uncorrelated seeds',
   intSeed: 'any 32-bit integer: each its own pattern, uncorrelated with every other (the integer-hash functions)',
   fractal: 'a weighted sum of octaves of the output: fbm, or ridged ((1 − v)² per octave)',
