@@ -56,8 +56,8 @@ ${wrapped(quoted(Object.keys(outputs)))}
       --gain G          with --fractal: weight factor per octave (default ${defaults.gain})
       --seed N          ${limits.seed.min} to ${limits.seed.max} (…Int: any int32); with --period and --metric
                         for the cellularPeriodic forms and what they tile
-      --period N[,N,N]  tile every N cells, ${limits.period.min} to ${limits.period.max}, one or one per axis
-      --metric NAME     ${Object.keys(metrics).join(', ')} (no Grad)
+      --period N[,N…]   tile every N cells, ${limits.period.min} to ${limits.period.max}, one or one per axis
+      --metric NAME     ${Object.keys(metrics).join(', ')} (where the form takes one)
       --minkowski P     the Minkowski exponent, ${limits.minkowski.min} to ${limits.minkowski.max} (default ${defaults.minkowski})
       --smoothness S    smooth F1's, ${limits.smoothness.min} to ${limits.smoothness.max} (default ${defaults.smoothness})
       --cpu             use the CPU reference even when headless-gl works
