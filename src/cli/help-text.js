@@ -57,7 +57,7 @@ ${wrapped(quoted(Object.keys(outputs)))}
       --seed N          ${limits.seed.min} to ${limits.seed.max} (…Int: any int32); with --period and --metric
                         for the cellularPeriodic forms and what they tile
       --period N[,N…]   tile every N cells, ${limits.period.min} to ${limits.period.max}, one or one per axis
-      --metric NAME     ${Object.keys(metrics).join(', ')} (where the form takes one)
+      --metric NAME     ${Object.keys(metrics).join(', ')}
       --minkowski P     the Minkowski exponent, ${limits.minkowski.min} to ${limits.minkowski.max} (default ${defaults.minkowski})
       --smoothness S    smooth F1's, ${limits.smoothness.min} to ${limits.smoothness.max} (default ${defaults.smoothness})
       --cpu             use the CPU reference even when headless-gl works
