@@ -35,19 +35,25 @@ vec2 cellular2DBlockCell(float n) {
   return vec2(x, n - 3.0 * x) - 1.0;
 }
 
-// F1^2 and F2^2 of cellular2D, and in cells the offsets of the cells that give them:
-// cellular2D's own network, then the cells found by their distances (cellular-first.glsl).
-vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
-  vec3 left;
-  vec3 middle;
-  vec3 right;
-  cellular2DBlock(P, jitter, left, middle, right);
+// F1^2 and F2^2 of the block's squared distances left, middle, right (cellular2DBlock's),
+// and in cells the offsets of the cells that give them: cellular2D's own network, then the
+// cells found by their distances (cellular-first.glsl).
+vec2 cellular2DNearestOfBlock(vec3 left, vec3 middle, vec3 right, out vec4 cells) {
   vec2 dist = cellular2DLowestTwo(left, middle, right);
   float first = cellularFirstLane(left, dist.x, 0.0, cellularFirstLane(middle, dist.x, 3.0, cellularFirstLane(right, dist.x, 6.0, 9.0)));
   vec2 atSecond = cellularFirstTwoLanes(left, dist.y, 0.0, cellularFirstTwoLanes(middle, dist.y, 3.0, cellularFirstTwoLanes(right, dist.y, 6.0, vec2(9.0))));
   float second = cellularSecondCell(dist, atSecond);
   cells = vec4(cellular2DBlockCell(first), cellular2DBlockCell(second));
   return dist;
+}
+
+// F1^2 and F2^2 of cellular2D, and in cells the offsets of the cells that give them.
+vec2 cellular2DNearestCells(vec2 P, float jitter, out vec4 cells) {
+  vec3 left;
+  vec3 middle;
+  vec3 right;
+  cellular2DBlock(P, jitter, left, middle, right);
+  return cellular2DNearestOfBlock(left, middle, right, cells);
 }
 
 #endif

@@ -57,6 +57,14 @@ float cellularOutsideBlock(vec4 Pc, float rings, float jitter) {
   return (rings + (2.0 - 1.0 / 1024.0)) - jitter * (3.0 / 7.0) - max(max(a.x, a.y), max(a.z, a.w));
 }
 
+// The same bound side by side: the anchors beyond the block's face on the low side of an
+// axis are at least 2 + Pc away on that axis, those beyond the high side 2 - Pc. The least
+// of these is cellularOutsideBlock's bound with no rings.
+vec2 cellularOutsideBelow(vec2 Pc, float jitter) { return ((2.0 - 1.0 / 1024.0) - jitter * (3.0 / 7.0)) + Pc; }
+vec2 cellularOutsideAbove(vec2 Pc, float jitter) { return ((2.0 - 1.0 / 1024.0) - jitter * (3.0 / 7.0)) - Pc; }
+vec3 cellularOutsideBelow(vec3 Pc, float jitter) { return ((2.0 - 1.0 / 1024.0) - jitter * (3.0 / 7.0)) + Pc; }
+vec3 cellularOutsideAbove(vec3 Pc, float jitter) { return ((2.0 - 1.0 / 1024.0) - jitter * (3.0 / 7.0)) - Pc; }
+
 // The 2x2 (2x2x2) block picked by P's quadrant (octant), grown by "rings" rings: on each
 // axis P lies between the block's two anchors, |Pc| from the nearer, so the anchors outside
 // are at least 1 + rings + |Pc| away; on the axis P leans least on, that.

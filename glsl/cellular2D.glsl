@@ -24,13 +24,20 @@ vec3 cellular2DColumnHash(float hx, float Piy) {
   return cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
 }
 
-// Squared distances from Pf to the feature points of the column of cells at x offset i
-// (i in -1, 0, 1; the lanes are the y offsets -1, 0, 1), whose hashes are h.
-vec3 cellular2DColumnDistances(vec2 Pf, vec3 h, float i, float jitter) {
+// P minus the feature points of the column of cells at x offset i (i in -1, 0, 1; the
+// lanes are the y offsets -1, 0, 1), whose hashes are h: x parts in dx, y parts in dy.
+void cellular2DColumnDeltas(vec2 Pf, vec3 h, float i, float jitter, out vec3 dx, out vec3 dy) {
   vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
-  vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+  dx = Pf.x - (i + 0.5) + jitter * ox;
+  dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
+}
+
+// Their squared distances from Pf.
+vec3 cellular2DColumnDistances(vec2 Pf, vec3 h, float i, float jitter) {
+  vec3 dx;
+  vec3 dy;
+  cellular2DColumnDeltas(Pf, h, i, jitter, dx, dy);
   return dx * dx + dy * dy;
 }
 
@@ -39,9 +46,9 @@ vec3 cellular2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
   return cellular2DColumnDistances(Pf, cellular2DColumnHash(hx, Piy), i, jitter);
 }
 
-// The squared distances of the 3x3 block: left, middle and right are the columns at x
-// offsets -1, 0, 1, their lanes the y offsets -1, 0, 1.
-void cellular2DBlock(vec2 P, float jitter, out vec3 left, out vec3 middle, out vec3 right) {
+// P minus the feature points of the 3x3 block: dx[i + 1] and dy[i + 1] hold the column
+// of cells at x offset i, their lanes the y offsets -1, 0, 1.
+void cellular2DBlockDeltas(vec2 P, float jitter, out vec3 dx[3], out vec3 dy[3]) {
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
@@ -50,9 +57,25 @@ void cellular2DBlock(vec2 P, float jitter, out vec3 left, out vec3 middle, out v
   vec3 hLeft = cellular2DColumnHash(hx.x, Pi.y);
   vec3 hMiddle = cellular2DColumnHash(hx.y, Pi.y);
   vec3 hRight = cellular2DColumnHash(hx.z, Pi.y);
-  left = cellular2DColumnDistances(Pf, hLeft, -1.0, jitter);
-  middle = cellular2DColumnDistances(Pf, hMiddle, 0.0, jitter);
-  right = cellular2DColumnDistances(Pf, hRight, 1.0, jitter);
+  cellular2DColumnDeltas(Pf, hLeft, -1.0, jitter, dx[0], dy[0]);
+  cellular2DColumnDeltas(Pf, hMiddle, 0.0, jitter, dx[1], dy[1]);
+  cellular2DColumnDeltas(Pf, hRight, 1.0, jitter, dx[2], dy[2]);
+}
+
+// The squared lengths of cellular2DBlockDeltas' deltas, column by column.
+void cellular2DBlockDistances(vec3 dx[3], vec3 dy[3], out vec3 left, out vec3 middle, out vec3 right) {
+  left = dx[0] * dx[0] + dy[0] * dy[0];
+  middle = dx[1] * dx[1] + dy[1] * dy[1];
+  right = dx[2] * dx[2] + dy[2] * dy[2];
+}
+
+// The squared distances of the 3x3 block: left, middle and right are the columns at x
+// offsets -1, 0, 1, their lanes the y offsets -1, 0, 1.
+void cellular2DBlock(vec2 P, float jitter, out vec3 left, out vec3 middle, out vec3 right) {
+  vec3 dx[3];
+  vec3 dy[3];
+  cellular2DBlockDeltas(P, jitter, dx, dy);
+  cellular2DBlockDistances(dx, dy, left, middle, right);
 }
 
 // The smallest and second-smallest of the block's squared distances.

@@ -31,38 +31,60 @@
 #ifndef CELLULAR_2D_EDGE_GLSL
 #define CELLULAR_2D_EDGE_GLSL
 
-// Lowers edge to P's distance to the bisector of a and the point of cell c, where a and the
-// result of cellular2DDelta are P minus each point: dot(midpoint - P, unit vector a to b).
+// P's distance to the bisector of a and b, each P minus its point: dot(midpoint - P, unit
+// vector a to b).
+float cellular2DBisector(vec2 a, vec2 b) {
+  return dot(0.5 * (a + b), normalize(b - a));
+}
+
+// Lowers edge to P's distance to the bisector of a and the point of cell c.
 void cellular2DEdgeFold(inout float edge, vec2 a, vec2 Pi, vec2 Pf, vec2 c, float jitter) {
-  vec2 b = cellular2DDelta(Pi, Pf, c, jitter);
-  edge = min(edge, dot(0.5 * (a + b), normalize(b - a)));
+  edge = min(edge, cellular2DBisector(a, cellular2DDelta(Pi, Pf, c, jitter)));
+}
+
+// The cell offset of index n of the rings 2 (n < 16) and then 3 cells away around P's cell,
+// each ring side by side: x rising along y = -r, y rising along x = r, and back.
+vec2 cellular2DRingCell(int n) {
+  float r = n < 16 ? 2.0 : 3.0;
+  float m = float(n < 16 ? n : n - 16);
+  float side = floor((m + 0.5) / (2.0 * r));
+  float t = m - side * (2.0 * r) - r;
+  vec2 c = vec2(t, -r);
+  c = side == 1.0 ? vec2(r, t) : c;
+  c = side == 2.0 ? vec2(-t, r) : c;
+  return side == 3.0 ? vec2(-r, -t) : c;
 }
 
 float cellular2DEdge(vec2 P, float jitter) {
+  vec3 dx[3];
+  vec3 dy[3];
+  cellular2DBlockDeltas(P, jitter, dx, dy);
+  vec3 left;
+  vec3 middle;
+  vec3 right;
+  cellular2DBlockDistances(dx, dy, left, middle, right);
   vec4 cells;
-  float F1 = sqrt(cellular2DNearestCells(P, jitter, cells).x);
+  float F1 = sqrt(cellular2DNearestOfBlock(left, middle, right, cells).x);
   vec2 Pi = cellularMod289(floor(P));
   vec2 Pf = fract(P);
   vec2 a = cellular2DDelta(Pi, Pf, cells.xy, jitter);
   float edge = 100.0; // above any distance to a bisector
-  for (int i = -1; i <= 1; i++) {
-    for (int j = -1; j <= 1; j++) {
-      vec2 c = vec2(float(i), float(j));
-      if (c != cells.xy) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+  // The block's points, from the first pass's deltas (cellular2DDelta's operations, so the
+  // same values); a's own cell (0 / 0 there) is passed over.
+  for (int i = 0; i < 3; i++) {
+    for (int j = 0; j < 3; j++) {
+      float d = cellular2DBisector(a, vec2(dx[i][j], dy[i][j]));
+      edge = vec2(float(i), float(j)) - 1.0 == cells.xy ? edge : min(edge, d);
     }
   }
-  // The rings 2 and 3 cells away, each only where it can count (see the header). A run-time
-  // trip count (CELLULAR_RING) skips a loop where no pixel of a group needs it; min is
-  // exact, so the order of the folds is free.
-  bool ring2 = F1 + 2.0 * edge > cellularOutsideBlock(Pf - 0.5, 0.0, jitter);
-  for (int n = 0; n < CELLULAR_RING(25, ring2); n++) {
-    vec2 c = cellularBlockCell2D(n, 5) - 2.0;
-    if (ring2 && max(abs(c.x), abs(c.y)) == 2.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
-  }
+  // The rings 2 and 3 cells away, each only where it can count (see the header), in one
+  // loop: on a SIMD renderer a loop costs one masked pass of its body even where no pixel of
+  // a group enters it. Its run-time trip count (CELLULAR_RING) is 16 cells where the ring 2
+  // away can count, and 24 more where the ring 3 away can.
   bool ring3 = F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter;
-  for (int n = 0; n < CELLULAR_RING(49, ring3); n++) {
-    vec2 c = cellularBlockCell2D(n, 7) - 3.0;
-    if (ring3 && max(abs(c.x), abs(c.y)) == 3.0) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
+  bool ring2 = ring3 || F1 + 2.0 * edge > cellularOutsideBlock(Pf - 0.5, 0.0, jitter);
+  for (int n = 0; n < CELLULAR_RING(16, ring2) + CELLULAR_RING(24, ring3); n++) {
+    if (n < 16 ? ring2 : ring3) cellular2DEdgeFold(edge, a, Pi, Pf, cellular2DRingCell(n), jitter);
   }
   // Each bisector distance is >= 0 for the true nearest point; this takes off rounding's -1e-8 on a border.
   return max(edge, 0.0);
