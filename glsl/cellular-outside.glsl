@@ -20,6 +20,14 @@
 #define CELLULAR_RING(count, taken) (count)
 #endif
 
+// A loop over at most "most" cells that needs the first "count" of them runs
+// CELLULAR_TRIPS(most, count) times, and its body tests n < count: GLSL ES 1.00 runs all.
+#if __VERSION__ >= 300
+#define CELLULAR_TRIPS(most, count) (count)
+#else
+#define CELLULAR_TRIPS(most, count) (most)
+#endif
+
 // The offset, 0 to side - 1 per axis, of the n-th cell of a side^2 (side^3) block, in the
 // order of the searches' nested loops and of the CPU reference: x, then y in 2D; z, then y,
 // then x in 3D.

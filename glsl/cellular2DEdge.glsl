@@ -42,17 +42,34 @@ void cellular2DEdgeFold(inout float edge, vec2 a, vec2 Pi, vec2 Pf, vec2 c, floa
   edge = min(edge, cellular2DBisector(a, cellular2DDelta(Pi, Pf, c, jitter)));
 }
 
-// The cell offset of index n of the rings 2 (n < 16) and then 3 cells away around P's cell,
-// each ring side by side: x rising along y = -r, y rising along x = r, and back.
-vec2 cellular2DRingCell(int n) {
-  float r = n < 16 ? 2.0 : 3.0;
-  float m = float(n < 16 ? n : n - 16);
-  float side = floor((m + 0.5) / (2.0 * r));
-  float t = m - side * (2.0 * r) - r;
-  vec2 c = vec2(t, -r);
-  c = side == 1.0 ? vec2(r, t) : c;
-  c = side == 2.0 ? vec2(-t, r) : c;
-  return side == 3.0 ? vec2(-r, -t) : c;
+// The cell at t (0 to 2 r - 1) along side "side" of the ring r cells around P's cell: side
+// 0 runs x up along y = -r from x = -r, 1 y up along x = r, 2 x down along y = r, 3 y down
+// along x = -r; each holds one corner, and the four hold the ring once.
+vec2 cellular2DRingCell(float side, float t, float r) {
+  float u = t - r;
+  vec2 c = vec2(u, -r);
+  c = side == 1.0 ? vec2(r, u) : c;
+  c = side == 2.0 ? vec2(-u, r) : c;
+  return side == 3.0 ? vec2(-r, -u) : c;
+}
+
+// The sides of the ring 2 cells around P's cell, nearest P first (order), and how many of
+// its cells, side by side in that order, hold every side whose points can count (4 a side).
+// A side's points are at least its bound from P along its axis; the nearer face of each
+// axis comes first, the axis P leans farther along before the other.
+int cellular2DRing2Sides(vec2 Pc, float reach, float jitter, out vec4 order) {
+  vec2 below = cellularOutsideBelow(Pc, jitter);
+  vec2 above = cellularOutsideAbove(Pc, jitter);
+  vec2 nearSide = vec2(Pc.x > 0.0 ? 1.0 : 3.0, Pc.y > 0.0 ? 2.0 : 0.0);
+  vec2 nearBound = min(below, above);
+  vec2 farBound = max(below, above);
+  bool xFirst = nearBound.x <= nearBound.y;
+  order = xFirst ? vec4(nearSide.x, nearSide.y, 2.0 - nearSide.y, 4.0 - nearSide.x)
+                 : vec4(nearSide.y, nearSide.x, 4.0 - nearSide.x, 2.0 - nearSide.y);
+  vec4 bound = xFirst ? vec4(nearBound.x, nearBound.y, farBound.y, farBound.x)
+                      : vec4(nearBound.y, nearBound.x, farBound.x, farBound.y);
+  // Up to the last side needed, so every needed side is in, sorted or not.
+  return reach > bound.w ? 16 : reach > bound.z ? 12 : reach > bound.y ? 8 : reach > bound.x ? 4 : 0;
 }
 
 float cellular2DEdge(vec2 P, float jitter) {
@@ -79,12 +96,20 @@ float cellular2DEdge(vec2 P, float jitter) {
   }
   // The rings 2 and 3 cells away, each only where it can count (see the header), in one
   // loop: on a SIMD renderer a loop costs one masked pass of its body even where no pixel of
-  // a group enters it. Its run-time trip count (CELLULAR_RING) is 16 cells where the ring 2
-  // away can count, and 24 more where the ring 3 away can.
+  // a group enters it. Its run-time trip count takes the ring 2 away side by side, nearest
+  // first, as far as the last side that can count, and all of it and the ring 3 away
+  // (24 cells more) where that can count.
+  vec4 order;
+  int count = cellular2DRing2Sides(Pf - 0.5, F1 + 2.0 * edge, jitter, order);
   bool ring3 = F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter;
-  bool ring2 = ring3 || F1 + 2.0 * edge > cellularOutsideBlock(Pf - 0.5, 0.0, jitter);
-  for (int n = 0; n < CELLULAR_RING(16, ring2) + CELLULAR_RING(24, ring3); n++) {
-    if (n < 16 ? ring2 : ring3) cellular2DEdgeFold(edge, a, Pi, Pf, cellular2DRingCell(n), jitter);
+  count = ring3 ? 40 : count;
+  for (int n = 0; n < CELLULAR_TRIPS(40, count); n++) {
+    float m = float(n);
+    float k = floor(m * 0.25);
+    float side = k == 0.0 ? order.x : k == 1.0 ? order.y : k == 2.0 ? order.z : order.w;
+    float k3 = floor((m - 15.5) * (1.0 / 6.0)); // ring 3's side, 6 cells to a side
+    vec2 c = m < 16.0 ? cellular2DRingCell(side, m - 4.0 * k, 2.0) : cellular2DRingCell(k3, m - 16.0 - 6.0 * k3, 3.0);
+    if (n < count) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);
   }
   // Each bisector distance is >= 0 for the true nearest point; this takes off rounding's -1e-8 on a border.
   return max(edge, 0.0);
