@@ -35,12 +35,18 @@ vec2 cellular2DBlockCell(float n) {
   return vec2(x, n - 3.0 * x) - 1.0;
 }
 
+// The index (3 (x + 1) + y + 1) of the first cell of the block, in the search's order, whose
+// squared distance is d.
+float cellular2DFirstOfBlock(vec3 left, vec3 middle, vec3 right, float d) {
+  return cellularFirstLane(left, d, 0.0, cellularFirstLane(middle, d, 3.0, cellularFirstLane(right, d, 6.0, 9.0)));
+}
+
 // F1^2 and F2^2 of the block's squared distances left, middle, right (cellular2DBlock's),
 // and in cells the offsets of the cells that give them: cellular2D's own network, then the
 // cells found by their distances (cellular-first.glsl).
 vec2 cellular2DNearestOfBlock(vec3 left, vec3 middle, vec3 right, out vec4 cells) {
   vec2 dist = cellular2DLowestTwo(left, middle, right);
-  float first = cellularFirstLane(left, dist.x, 0.0, cellularFirstLane(middle, dist.x, 3.0, cellularFirstLane(right, dist.x, 6.0, 9.0)));
+  float first = cellular2DFirstOfBlock(left, middle, right, dist.x);
   vec2 atSecond = cellularFirstTwoLanes(left, dist.y, 0.0, cellularFirstTwoLanes(middle, dist.y, 3.0, cellularFirstTwoLanes(right, dist.y, 6.0, vec2(9.0))));
   float second = cellularSecondCell(dist, atSecond);
   cells = vec4(cellular2DBlockCell(first), cellular2DBlockCell(second));

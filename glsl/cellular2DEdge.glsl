@@ -80,20 +80,25 @@ float cellular2DEdge(vec2 P, float jitter) {
   vec3 middle;
   vec3 right;
   cellular2DBlockDistances(dx, dy, left, middle, right);
-  vec4 cells;
-  float F1 = sqrt(cellular2DNearestOfBlock(left, middle, right, cells).x);
-  vec2 Pi = cellularMod289(floor(P));
-  vec2 Pf = fract(P);
-  vec2 a = cellular2DDelta(Pi, Pf, cells.xy, jitter);
+  float F1Squared = cellular2DLowestTwo(left, middle, right).x;
+  float F1 = sqrt(F1Squared);
+  // The nearest point a is the block's first at F1 (cellular-first.glsl), as in
+  // cellular2DNearestCells. The block's deltas are cellular2DDelta's operations, so the
+  // same values; a's own cell (0 / 0 there) is passed over.
+  float first = cellular2DFirstOfBlock(left, middle, right, F1Squared);
+  vec2 a = vec2(0.0);
+  for (int i = 0; i < 3; i++) {
+    for (int j = 0; j < 3; j++) a = float(3 * i + j) == first ? vec2(dx[i][j], dy[i][j]) : a;
+  }
   float edge = 100.0; // above any distance to a bisector
-  // The block's points, from the first pass's deltas (cellular2DDelta's operations, so the
-  // same values); a's own cell (0 / 0 there) is passed over.
   for (int i = 0; i < 3; i++) {
     for (int j = 0; j < 3; j++) {
       float d = cellular2DBisector(a, vec2(dx[i][j], dy[i][j]));
-      edge = vec2(float(i), float(j)) - 1.0 == cells.xy ? edge : min(edge, d);
+      edge = float(3 * i + j) == first ? edge : min(edge, d);
     }
   }
+  vec2 Pi = cellularMod289(floor(P));
+  vec2 Pf = fract(P);
   // The rings 2 and 3 cells away, each only where it can count (see the header), in one
   // loop: on a SIMD renderer a loop costs one masked pass of its body even where no pixel of
   // a group enters it. Its run-time trip count takes the ring 2 away side by side, nearest
