@@ -54,11 +54,10 @@ vec2 cellular3DFirstTwoCells(vec3 rows[9], float d) {
   return found;
 }
 
-// F1^2 and F2^2 of cellular3D, and in c1, c2 the offsets of the cubes that give them:
-// cellular3D's own network, then the cubes found by their distances.
-vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
-  vec3 rows[9];
-  cellular3DBlock(P, jitter, rows);
+// F1^2 and F2^2 of cellular3D from its block's squared distances rows (cellular3DBlock's),
+// and in c1, c2 the offsets of the cubes that give them: cellular3D's own network, then the
+// cubes found by their distances.
+vec2 cellular3DNearestOfBlock(vec3 P, float jitter, vec3 rows[9], out vec3 c1, out vec3 c2) {
   vec2 dist = cellular3DLowestTwo(rows);
   c1 = cellular3DBlockCell(cellular3DFirstCell(rows, dist.x));
   c2 = cellular3DBlockCell(cellularSecondCell(dist, cellular3DFirstTwoCells(rows, dist.y)));
@@ -75,6 +74,13 @@ vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
     }
   }
   return dist;
+}
+
+// The same from P.
+vec2 cellular3DNearestCells(vec3 P, float jitter, out vec3 c1, out vec3 c2) {
+  vec3 rows[9];
+  cellular3DBlock(P, jitter, rows);
+  return cellular3DNearestOfBlock(P, jitter, rows, c1, c2);
 }
 
 #endif

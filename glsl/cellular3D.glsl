@@ -20,15 +20,23 @@
 #ifndef CELLULAR_3D_GLSL
 #define CELLULAR_3D_GLSL
 
-// Squared distances from Pc (P relative to its cube's centre) to the feature points of the
-// row of cubes at offsets (-1..1, j, k), whose hashes are h; the lanes are the x offsets.
-vec3 cellular3DRowDistances(vec3 Pc, vec3 h, float j, float k, float jitter) {
+// P minus the feature points of the row of cubes at offsets (-1..1, j, k), whose hashes are
+// h (Pc is P relative to its cube's centre; the lanes are the x offsets): parts dx, dy, dz.
+void cellular3DRowDeltas(vec3 Pc, vec3 h, float j, float k, float jitter, out vec3 dx, out vec3 dy, out vec3 dz) {
   vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
-  vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
-  vec3 dy = Pc.y - j + jitter * oy;
-  vec3 dz = Pc.z - k + jitter * oz;
+  dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
+  dy = Pc.y - j + jitter * oy;
+  dz = Pc.z - k + jitter * oz;
+}
+
+// Their squared distances from Pc.
+vec3 cellular3DRowDistances(vec3 Pc, vec3 h, float j, float k, float jitter) {
+  vec3 dx;
+  vec3 dy;
+  vec3 dz;
+  cellular3DRowDeltas(Pc, h, j, k, jitter, dx, dy, dz);
   return dx * dx + dy * dy + dz * dz;
 }
 
@@ -37,9 +45,9 @@ vec3 cellular3DRow(vec3 Pc, vec3 hxy, float Piz, float j, float k, float jitter)
   return cellular3DRowDistances(Pc, cellularPermute(hxy + Piz + k), j, k, jitter);
 }
 
-// The squared distances of the 3x3x3 block: rows[3 (k + 1) + j + 1] holds the row of cubes
-// at offsets (-1..1, j, k), its lanes the x offsets.
-void cellular3DBlock(vec3 P, float jitter, out vec3 rows[9]) {
+// P minus the feature points of the 3x3x3 block: dx[r], dy[r], dz[r] with r = 3 (k + 1) + j + 1
+// hold the row of cubes at offsets (-1..1, j, k), their lanes the x offsets.
+void cellular3DBlockDeltas(vec3 P, float jitter, out vec3 dx[9], out vec3 dy[9], out vec3 dz[9]) {
   vec3 Pi = cellularMod289(floor(P));
   vec3 Pc = fract(P) - 0.5;
   vec3 hx = cellularPermute(Pi.x + vec3(-1.0, 0.0, 1.0));
@@ -57,15 +65,30 @@ void cellular3DBlock(vec3 P, float jitter, out vec3 rows[9]) {
   vec3 hBelowFront = cellularPermute(hxyBelow + Pi.z + 1.0);
   vec3 hLevelFront = cellularPermute(hxyLevel + Pi.z + 1.0);
   vec3 hAboveFront = cellularPermute(hxyAbove + Pi.z + 1.0);
-  rows[0] = cellular3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
-  rows[1] = cellular3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
-  rows[2] = cellular3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter);
-  rows[3] = cellular3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter);
-  rows[4] = cellular3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter);
-  rows[5] = cellular3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter);
-  rows[6] = cellular3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter);
-  rows[7] = cellular3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter);
-  rows[8] = cellular3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter);
+  cellular3DRowDeltas(Pc, hBelowBack, -1.0, -1.0, jitter, dx[0], dy[0], dz[0]);
+  cellular3DRowDeltas(Pc, hLevelBack, 0.0, -1.0, jitter, dx[1], dy[1], dz[1]);
+  cellular3DRowDeltas(Pc, hAboveBack, 1.0, -1.0, jitter, dx[2], dy[2], dz[2]);
+  cellular3DRowDeltas(Pc, hBelow, -1.0, 0.0, jitter, dx[3], dy[3], dz[3]);
+  cellular3DRowDeltas(Pc, hLevel, 0.0, 0.0, jitter, dx[4], dy[4], dz[4]);
+  cellular3DRowDeltas(Pc, hAbove, 1.0, 0.0, jitter, dx[5], dy[5], dz[5]);
+  cellular3DRowDeltas(Pc, hBelowFront, -1.0, 1.0, jitter, dx[6], dy[6], dz[6]);
+  cellular3DRowDeltas(Pc, hLevelFront, 0.0, 1.0, jitter, dx[7], dy[7], dz[7]);
+  cellular3DRowDeltas(Pc, hAboveFront, 1.0, 1.0, jitter, dx[8], dy[8], dz[8]);
+}
+
+// The squared lengths of cellular3DBlockDeltas' deltas, row by row.
+void cellular3DBlockDistances(vec3 dx[9], vec3 dy[9], vec3 dz[9], out vec3 rows[9]) {
+  for (int r = 0; r < 9; r++) rows[r] = dx[r] * dx[r] + dy[r] * dy[r] + dz[r] * dz[r];
+}
+
+// The squared distances of the 3x3x3 block: rows[3 (k + 1) + j + 1] holds the row of cubes
+// at offsets (-1..1, j, k), its lanes the x offsets.
+void cellular3DBlock(vec3 P, float jitter, out vec3 rows[9]) {
+  vec3 dx[9];
+  vec3 dy[9];
+  vec3 dz[9];
+  cellular3DBlockDeltas(P, jitter, dx, dy, dz);
+  cellular3DBlockDistances(dx, dy, dz, rows);
 }
 
 // The smallest and second-smallest of the block's squared distances.
