@@ -13,19 +13,26 @@
 // threshold on it draws borders of even width.
 // Exact at every P and jitter: cellular2D's nearest point is the true one (an exhaustive
 // walk proves it; see its Accuracy line), and b's bisector is at least (|b - P| - F1) / 2
-// from P, so a ring of cells whose points are all at least r from P can lower the edge only
-// where F1 + 2 edge > r. The 3x3 block around P is searched always. The ring 2 cells away
-// is searched where F1 + 2 edge exceeds the bound of cellular-outside.glsl for points
-// outside the block; that bound gives up 1/1024, far more than the rounding of F1, edge
-// and a bisector distance (below 1e-5 each), so where the test fails each of the ring's
-// bisector distances is above edge in float32 too, and min would have left edge as it was,
-// bit for bit. A point 3 cells away is at least 2.5 - 3/7 jitter from P, so once F1 + 2
-// edge is below that the 5x5 cells around P hold the answer. Otherwise (rare:
+// from P, so cells whose points are all at least r from P can lower the edge only where
+// F1 + 2 edge > r. The 3x3 block around P is searched always, from the first pass's own
+// deltas. The ring 2 cells away is searched side by side (4 cells a side, one corner each),
+// nearest side first, as far as the last side whose bound F1 + 2 edge exceeds: a side's
+// points are all at least its bound of cellular-outside.glsl (cellularOutsideBelow/Above,
+// along its axis alone) from P. That bound gives up 1/1024, far more than the rounding of
+// F1, edge and a bisector distance (below 1e-5 each), so where the test fails each of the
+// side's bisector distances is above edge in float32 too, and min would have left edge as
+// it was, bit for bit; edge is tested after the block and only falls after, so this holds
+// for the final edge. A point 3 cells away is at least 2.5 - 3/7 jitter from P, so once
+// F1 + 2 edge is below that the 5x5 cells around P hold the answer. Otherwise (rare:
 // test/edge.test.js prints how near its points come) the ring 3 cells away is searched
 // too; 4 away (3.07 from P) never counts, as F1 + 2 edge <= 2R - F1 < 2.63 with R = 1.31
-// the farthest P is from its point.
-// Cost: cellular2D's 9 points, then 8 more points and bisectors, each with its own hash
-// and a normalize, 16 more where the ring 2 away can count: a few times cellular2D.
+// the farthest P is from its point. That test is made after the 3x3 block, where the CPU
+// reference makes it after the 5x5 (either edge is at least the final one): this searches
+// the ring 3 away wherever the CPU does, and where it alone does, each of that ring's
+// bisector distances is at least the CPU's edge less rounding, so the two agree to rounding.
+// Cost: cellular2D's 9 points and 8 bisectors from them, each with a normalize; then one
+// pass of a loop's body (a SIMD renderer runs it once even where no pixel of a group enters
+// it), and 4 more points and bisectors a side of the ring 2 away where a side can count.
 #include "cellular-nearest2D.glsl"
 #include "cellular-outside.glsl"
 #ifndef CELLULAR_2D_EDGE_GLSL

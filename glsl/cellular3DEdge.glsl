@@ -13,20 +13,29 @@
 // threshold on it draws walls of even thickness.
 // Proven exact at every P and jitter: the nearest point a is the true one (the search adds the
 // shell of cubes two away where a point there could be nearer, cellular-outside.glsl), and
-// b's plane is at least (|b - P| - F1) / 2 from P, so a shell of cubes whose points are all
-// at least r from P can lower the edge only where F1 + 2 edge > r. The 3x3x3 block around
-// P is searched always. The shell 2 cubes away is searched where F1 + 2 edge exceeds the
-// bound of cellular-outside.glsl for points outside the block; that bound gives up 1/1024,
-// far more than the rounding of F1, edge and a plane distance (below 1e-5 each), so where
-// the test fails each of the shell's plane distances is above edge in float32 too, and min
-// would have left edge as it was, bit for bit. A point 3 cubes away is at least
-// 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the 5x5x5 cubes around P
-// hold the answer. Otherwise (rare: test/edge.test.js prints how near its points come) the
-// shell 3 cubes away is searched too; 4 away (3.07 from P) never counts:
+// b's plane is at least (|b - P| - F1) / 2 from P, so cubes whose points are all at least r
+// from P can lower the edge only where F1 + 2 edge > r. The 3x3x3 block around P is
+// searched always, from the first pass's own deltas. The shell 2 cubes away is searched face
+// by face (6 slabs of 5x5 cubes, its edges twice), nearest face first, as far as the last
+// face whose bound F1 + 2 edge exceeds: a face's points are all at least its bound of
+// cellular-outside.glsl (cellularOutsideBelow/Above, along its axis alone) from P. That
+// bound gives up 1/1024, far more than the rounding of F1, edge and a plane distance (below
+// 1e-5 each), so where the test fails each of the face's plane distances is above edge in
+// float32 too, and min would have left edge as it was, bit for bit; edge is tested after
+// the block and only falls after, so this holds for the final edge. A point 3 cubes away is
+// at least 2.5 - 3/7 jitter from P, so once F1 + 2 edge is below that the 5x5x5 cubes
+// around P hold the answer. Otherwise (rare: test/edge.test.js prints how near its points
+// come) the shell 3 cubes away is searched too; 4 away (3.07 from P) never counts:
 // F1 + 2 edge is at most 2R - F1 (R = 1.60, the farthest P is from its point) and at most
 // 3 F1 + 2.21 (the point of a cube beside a's is within 2.21 of a), the lesser <= 2.96.
-// Cost: cellular3D's 27 points, then 26 more points and planes, each with its own hash
-// and a normalize, 98 more where the shell 2 away can count: the costliest function here.
+// That test is made after the 3x3x3 block, where the CPU reference makes it after the
+// 5x5x5 (either edge is at least the final one): this searches the shell 3 away wherever
+// the CPU does, and where it alone does, each of that shell's plane distances is at least
+// the CPU's edge less rounding, so the two agree to rounding.
+// Cost: cellular3D's 27 points and 26 planes from them, each with a normalize; then one pass
+// of a loop's body (a SIMD renderer runs it once even where no pixel of a group enters it),
+// and 25 more points and planes a face of the shell 2 away where a face can count: the
+// costliest function here.
 #include "cellular-nearest3D.glsl"
 #ifndef CELLULAR_3D_EDGE_GLSL
 #define CELLULAR_3D_EDGE_GLSL
