@@ -42,6 +42,7 @@ const gl = [
   'test/periodic-cell.test.js',
   'test/periodic-rest.test.js',
   'test/periodic-4d.test.js',
+  'test/forced-rings.test.js',
   'test/reference-code.test.js',
   'test/renderer.test.js',
   'test/smooth.test.js',

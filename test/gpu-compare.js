@@ -120,9 +120,11 @@ export function compare(gl, variant, input, { jitter, configurable = false, metr
  * @param {string} variant
  * @param {Float32Array | { cells: Int32Array, fractions: Float32Array }} input
  * @param {{ jitter: number, configurable?: boolean, metric?: string, minkowski?: number, period?: number[], seed?: number, smoothness?: number }} options
+ * @param {(point: any, jitter: number, options?: any) => any} [reference] the CPU function to
+ *   measure against, called as the catalogue's is; the drawn function's by default
  * @returns {Comparison}
  */
-export function measure(gpu, variant, input, { jitter, configurable = false, metric, minkowski, period, seed, smoothness }) {
+export function measure(gpu, variant, input, { jitter, configurable = false, metric, minkowski, period, seed, smoothness }, reference = undefined) {
   const drawn = configurable ? catalogue[variant].configurable : variant;
   const { dimension: components, returns, role } = catalogue[drawn];
   const withCells = !(input instanceof Float32Array);
@@ -141,7 +143,7 @@ export function measure(gpu, variant, input, { jitter, configurable = false, met
         : catalogue[drawn].parameter
           ? smooth
           : undefined;
-  const evaluate = cpu[drawn];
+  const evaluate = reference ?? cpu[drawn];
   const count = points.length / components;
   for (let n = 0; n < count; n++) {
     const at = n * components;
