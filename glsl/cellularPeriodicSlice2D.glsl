@@ -16,8 +16,8 @@
 // Accuracy: F1 is proven exact at every jitter: every point outside the 3x3 block is at least
 // the bound of cellular-outside.glsl away in the plane, so at least that far, and where F1
 // exceeds it the ring two cells away is searched too; no point beyond that ring is nearer, as
-// F1 <= sqrt((13/14)^2 * 2 + (5/12)^2) = 1.38 < 2.07 (the nearest of the 2x2 cells P's quadrant
-// faces, lifted). F2 can miss a point two cells away.
+// F1 <= sqrt((13/14)^2 * 2 + (5/12)^2) = 1.38 < 2.07 (the point of P's own cell, lifted: within
+// 1/2 + 3/7 per axis in the plane, 5/12 off it). F2 can miss a point two cells away.
 // Cost: cellularSlice2D plus three permutations (the seed) and the wraps of P's indices; the
 // ring's 16 points where F1 exceeds the bound.
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl).
