@@ -40,6 +40,9 @@ export const CASES = [
   ['cellularPeriodic2DSphereRadius ÷ cellular2DSphereRadius', 'cellularPeriodic2DSphereRadius', [], 'cellular2DSphereRadius', []],
   ['cellularPeriodic3DSphereRadius ÷ cellular3DSphereRadius', 'cellularPeriodic3DSphereRadius', [], 'cellular3DSphereRadius', []],
   ['cellularPeriodicSlice2D ÷ cellularSlice2D', 'cellularPeriodicSlice2D', [], 'cellularSlice2D', []],
+  ['cellularSlice2D ÷ cellular2D', 'cellularSlice2D', [], 'cellular2D', []],
+  ['cellularPeriodic4D ÷ cellular4D', 'cellularPeriodic4D', [], 'cellular4D', []],
+  ['cellularPeriodic4D Manhattan ÷ Euclidean', 'cellularPeriodic4D', ['#define CELLULAR_METRIC CELLULAR_MANHATTAN'], 'cellularPeriodic4D', []],
 ];
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
