@@ -10,20 +10,16 @@ import { afterAll, describe, expect, test } from 'vitest';
 import { createCellularSampler, catalogue } from '../src/index.js';
 import * as snippets from '../src/generated/glsl.js';
 import * as cpu from '../src/cpu/index.js';
-import { tiledFamily } from '../src/cpu/families.js';
 import { exactSearch } from '../src/cpu/exact-search.js';
-import { metricCode, compare3, compare4, distance } from '../src/cpu/metric.js';
-import { f32, permute } from '../src/cpu/float32.js';
-import { TABLE_ORIGIN } from '../src/cpu/families.js';
-import { wrap } from '../src/cpu/tiling.js';
 import { cellularCell } from '../src/cpu/cell.js';
 import { cellularGrad } from '../src/cpu/gradient.js';
-import { smoothF1, offsetsWithin, shellAt, metricLength } from '../src/cpu/smooth.js';
+import { smoothF1, offsetsWithin } from '../src/cpu/smooth.js';
 import { nearestThree } from '../src/cpu/f3.js';
 import { cellDelta, cellOf } from '../src/cpu/nearest-cells.js';
 import { webgl2 } from './gl.js';
 import { describeDeltas, expectAgreement, measure, pointsAround } from './gpu-compare.js';
 import { SETTINGS } from './periodic-settings.js';
+import { FAR_METRICS, configuredOf, shellLowest, shellSmooth } from './far-shells.js';
 
 const TOLERANCE = 1e-5;
 const EVERY_METRIC = [{ metric: 'euclidean' }, { metric: 'manhattan' }, { metric: 'chebyshev' }, { metric: 'minkowski', minkowski: 3 }, { metric: 'minkowski', minkowski: 1.1 }];
@@ -51,12 +47,6 @@ function reach(drawn, options) {
 }
 
 const wide = (radius) => Object.freeze({ from: -radius, to: radius, quadrant: false, rings: 0, provenFrom: 0 });
-
-/** The tiled family and metric code of a configurable call's options, as the CPU entry points read them. */
-const configuredOf = (drawn, { period, seed, metric = 'euclidean', minkowski = 3 }) => ({
-  family: tiledFamily(period, seed, catalogue[drawn].points === 'slice'),
-  metric: metricCode(metric, minkowski),
-});
 
 /** P = cell + fraction of a float32 point, as the GLSL's floor and fract see it. */
 function split(p) {
@@ -194,61 +184,6 @@ test('the forced patch changes what a search returns where the ring matters, so 
 // drawn: the result is reset just before its loop, so what comes back is that shell's own
 // lowest values, against the CPU over exactly those cells.
 
-/** The compared values under `metric` from P to the points of the cells exactly `k` cells from P's (Chebyshev), of a tiled 3D or 4D family. */
-function shellCompared(family, metric, p, jitter, k) {
-  const j = f32(jitter);
-  if (p.length === 3) {
-    const { pi, pf } = cellOf(Array.from(p), family);
-    return shellAt(3, k).map((c) => {
-      const v = cellDelta(pi, pf, c, j, family);
-      return compare3(v[0], v[1], v[2], metric);
-    });
-  }
-  // 4D: the hash chain of glsl/cellularPeriodic4D.glsl's cellularPeriodic4DPoint.
-  const { period, seed, offsetX, offsetY, offsetZ, offsetW } = family;
-  const cell = Array.from(p, Math.floor);
-  const pc = Array.from(p, (v, axis) => f32(f32(v - cell[axis]) - 0.5));
-  const index = (axis, c) => wrap(f32(cell[axis] + c), period[axis]);
-  const values = [];
-  for (let x = -k; x <= k; x++) {
-    for (let y = -k; y <= k; y++) {
-      for (let z = -k; z <= k; z++) {
-        for (let w = -k; w <= k; w++) {
-          if (Math.max(Math.abs(x), Math.abs(y), Math.abs(z), Math.abs(w)) !== k) continue;
-          const hx = permute(f32(permute(index(0, x)) + seed));
-          const h = permute(f32(permute(f32(permute(f32(hx + index(1, y))) + index(2, z))) + index(3, w))) + TABLE_ORIGIN;
-          const d = (axis, c, offset) => f32(f32(pc[axis] - c) + f32(j * offset[h]));
-          values.push(compare4(d(0, x, offsetX), d(1, y, offsetY), d(2, z, offsetZ), d(3, w, offsetW), metric));
-        }
-      }
-    }
-  }
-  return values;
-}
-
-/** The lowest `count` distances of one shell, as [F1, F2(, F3)]. */
-function shellLowest(drawn, k, count) {
-  return (p, jitter, options) => {
-    const { family, metric } = configuredOf(drawn, options);
-    return shellCompared(family, metric, p, jitter, k)
-      .sort((a, b) => a - b)
-      .slice(0, count)
-      .map((d) => distance(d, metric));
-  };
-}
-
-/** Smooth F1 over one shell's points alone, in float64 from their float32 distances. */
-function shellSmooth(drawn, k) {
-  return (p, jitter, options) => {
-    const { family, metric } = configuredOf(drawn, options);
-    const { pi, pf } = cellOf(Array.from(p), family);
-    const distances = shellAt(3, k).map((c) => metricLength(cellDelta(pi, pf, c, f32(jitter), family), metric));
-    const nearest = Math.min(...distances);
-    const t = f32(options.smoothness * 0.125);
-    return nearest - t * Math.log(distances.reduce((sum, d) => sum + Math.exp((nearest - d) / t), 0));
-  };
-}
-
 const SHELL_3D = 'bool shell = ring && compared.x > cellularOutsideBlock(Pc, 1.0, jitter);';
 const SHELL3_4D = 'bool shell3 = ring && compared.x > cellularOutsideBlock(Pc, 1.0, jitter);';
 const SHELL4_4D = 'bool shell4 = shell3 && compared.x > cellularOutsideBlock(Pc, 2.0, jitter);';
@@ -259,7 +194,6 @@ const FAR_SHELLS = [
   ['cellular3DF3', 'the shell three away', [['bool shell = ring && F.x > cellularOutsideBlock(Pc, 1.0, jitter);', 'bool shell = true; F = vec3(10000.0);']], shellLowest('cellularPeriodic3DF3', 3, 3)],
   ['cellular3DSmooth', 'the shell three away', [['bool shell = nearest > cellularOutsideBlock(Pc, 1.0, jitter);', 'bool shell = true; nearest = 100.0; sum = 0.0;']], shellSmooth('cellularPeriodic3DSmooth', 3)],
 ];
-const FAR_METRICS = [{ metric: 'manhattan' }, { metric: 'minkowski', minkowski: 3 }, { metric: 'minkowski', minkowski: 1.1 }];
 
 describe.each(FAR_SHELLS)('configurable %s, %s alone', (variant, shell, replacements, reference) => {
   test.each(FAR_METRICS.map((options) => [label(options), options]))('matches the CPU over that shell\'s cells, %s', (name, options) => {

@@ -16,6 +16,7 @@ import { cellsAround, describeDeltas, expectAgreement, measure, pointsAround } f
 import { openWebGPUPage, webgpuAgree, webgpuRun, webgpuSample } from './webgpu-page.js';
 import { PERIODS, SETTINGS, borderPairs } from './periodic-settings.js';
 import { TIE, swappedTies } from './near-ties.js';
+import { FAR_METRICS, shellLowest, shellSmooth } from './far-shells.js';
 
 const TOLERANCE = 1e-5;
 let browser;
@@ -322,4 +323,67 @@ test.each(['fbm', 'ridged'])('%s of one octave is its basis, bit for bit, in WGS
     if (summed[n] !== expected) differing++;
   }
   expect(differing, `${fractal} of one octave differs from its basis at ${differing} of ${count} points`).toBe(0);
+});
+
+// forced-rings.test.js's far shells alone, in the WGSL twins: the function's text with the
+// result reset just before that shell's loop and the loop forced, so what comes back is the
+// shell's own lowest values (smooth F1 over its points), against the CPU over those cells.
+const WGSL_SHELL_3D = 'let shell = (metric == CELLULAR_MANHATTAN || metric == CELLULAR_MINKOWSKI) && ring && compared.x > cellularOutsideBlock3D(Pc, 1.0, jitter);';
+const WGSL_SHELL3_4D = 'let shell3 = wide && ring && compared.x > cellularOutsideBlock4D(Pc, 1.0, jitter);';
+const WGSL_SHELL4_4D = 'let shell4 = shell3 && compared.x > cellularOutsideBlock4D(Pc, 2.0, jitter);';
+describe.each([
+  ['cellular3D', 'the shell three away', [[WGSL_SHELL_3D, 'let shell = true; compared = vec2f(10000.0);']], shellLowest('cellularPeriodic3D', 3, 2)],
+  ['cellular4D', 'the shell three away', [[WGSL_SHELL3_4D, 'let shell3 = true; compared = vec2f(10000.0);'], [WGSL_SHELL4_4D, 'let shell4 = false;']], shellLowest('cellularPeriodic4D', 3, 2)],
+  ['cellular4D', 'the shell four away', [[WGSL_SHELL3_4D, 'let shell3 = false;'], [WGSL_SHELL4_4D, 'let shell4 = true; compared = vec2f(10000.0);']], shellLowest('cellularPeriodic4D', 4, 2)],
+  [
+    'cellular3DF3',
+    'the shell three away',
+    [['let shell = (metric == CELLULAR_MANHATTAN || metric == CELLULAR_MINKOWSKI) && ring && F.x > cellularOutsideBlock3D(Pc, 1.0, jitter);', 'let shell = true; F = vec3f(10000.0);']],
+    shellLowest('cellularPeriodic3DF3', 3, 3),
+  ],
+  [
+    'cellular3DSmooth',
+    'the shell three away',
+    [['let shell = (metric == CELLULAR_MANHATTAN || metric == CELLULAR_MINKOWSKI) && nearest > cellularOutsideBlock3D(Pc, 1.0, jitter);', 'let shell = true; nearest = 100.0; sum = 0.0;']],
+    shellSmooth('cellularPeriodic3DSmooth', 3),
+  ],
+])('configurable %s in WGSL, %s alone', (variant, shell, replacements, reference) => {
+  const drawn = catalogue[variant].configurable;
+  const { dimension, returns } = catalogue[drawn];
+  const stride = { vec2: 2, vec3: 3, float: 1 }[returns];
+  const source = replacements.reduce((text, [from, to]) => {
+    if (!text.includes(from)) throw new Error(`${drawn}: no line "${from}" to patch`);
+    return text.replace(from, to);
+  }, combineWgsl(drawn));
+  test.each(FAR_METRICS.map((options) => [`${options.metric}${options.minkowski ? ` p ${options.minkowski}` : ''}`, options]))('matches the CPU over that shell\'s cells, %s', async (name, options) => {
+    for (const n of [0, 3]) {
+      const setting = SETTINGS[dimension][n];
+      for (const jitter of [0.6, 1]) {
+        const count = dimension === 3 ? 1024 : 256;
+        const points = pointsAround(n * 31 + jitter * 10 + dimension, dimension, n === 0 ? 0 : 1e4, count);
+        const smoothness = drawn.endsWith('Smooth') ? 0.6 : undefined;
+        const vec = `vec${dimension}f`;
+        const read = Array.from({ length: dimension }, (_, k) => `points[${dimension}u * n + ${k}u]`).join(', ');
+        const metricArgs = `${options.metric === 'manhattan' ? 'CELLULAR_MANHATTAN' : 'CELLULAR_MINKOWSKI'}, ${f32(options.minkowski ?? 3).toPrecision(9)}`;
+        const own = smoothness === undefined ? '' : `${smoothness.toFixed(9)}, `;
+        const call = `${drawn}(${vec}(${read}), ${vec}(${setting.period.map((v) => v.toFixed(1)).join(', ')}), ${setting.seed.toFixed(1)}, ${own}${jitter.toFixed(9)}, ${metricArgs})`;
+        const write = stride === 1 ? '  values[n] = r;' : Array.from({ length: stride }, (_, k) => `  values[${stride}u * n + ${k}u] = r[${k}];`).join('\n');
+        const code = `${source}
+@group(0) @binding(0) var<storage, read> points: array<f32>;
+@group(0) @binding(1) var<storage, read_write> values: array<f32>;
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) id: vec3u) {
+  let n = id.x;
+  if (n >= ${count}u) { return; }
+  let r = ${call};
+${write}
+}`;
+        const gpu = new Float32Array(await webgpuRun(browser.page, code, points, count, count * stride * 4));
+        const comparison = measure(gpu, variant, points, { jitter, configurable: true, ...options, ...setting, smoothness }, reference);
+        const label = `WGSL ${drawn} ${name} ${shell} alone, period ${setting.period}, seed ${setting.seed}, jitter ${jitter}`;
+        console.log(describeDeltas(label, comparison));
+        expectAgreement(comparison, label, TOLERANCE);
+      }
+    }
+  });
 });
