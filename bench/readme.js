@@ -223,7 +223,8 @@ hold F1 under every metric (F1 ≤ 13/14·2^(1/p) ≤ 1.86 < 2.07), so smoothnes
 where the 5×5×5 cells' nearest distance exceeds cellular-outside.glsl's bound for it (then the sum
 over m starts at 4): smoothness 0 is \`cellularPeriodic3D\`'s F1, by its proof. No sampled point took
 that shell (F1 above 2.07 under Manhattan needs every point of the 8 cubes about a corner at its
-far extreme), so its GPU path is compiled and tested for agreement only where it is not taken.
+far extreme), so \`test/forced-rings.test.js\` runs that path with the shell forced: the shell's
+sum alone (GLSL and WGSL) and every loop forced (GLSL) agree with the CPU over the same cells.
 F3's forms keep three values over the configurable pair's search, block and rings, so F1 and F2 are
 \`cellularPeriodic2D/3D\`'s bit for bit and F1 is exact by its proof; F2 and F3 can miss a point
 outside the block. Measured at jitter 1, untiled, seed 0, on uniform random points in
@@ -320,7 +321,9 @@ function that says so rests on one of three arguments:
    so those shells can matter only below these exponents, and 4.07 is never reached for any
    p ≥ 1. No exponent has to be refused. At 4,096 random points a case (test/periodic-4d.test.js),
    shell two is taken at about 25% of them under Manhattan at jitter 1 and shells three and four
-   at none: they are a guarantee, and ES 3.00 skips their loops where they are not taken.
+   at none: they are a guarantee, and ES 3.00 skips their loops where they are not taken. Their
+   loops run on the GPU in \`test/forced-rings.test.js\`: forced, and each shell alone, against
+   the CPU over the same cells.
    So F1 is proven exact under every exponent of \`limits.minkowski\`, with no walk. For the 2×2 blocks the 4×4 around them is enough:
    there F1 ≤ √Σ(|Pc| + r)², which at the corners of [0, 1/2]ⁿ (where it peaks against the
    bound) stays below the next ring's 2 − r + min |Pc|. The ring costs nothing where it is not

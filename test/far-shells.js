@@ -5,10 +5,10 @@
 import { catalogue } from '../src/catalogue.js';
 import { tiledFamily, TABLE_ORIGIN } from '../src/cpu/families.js';
 import { metricCode, compare3, compare4, distance } from '../src/cpu/metric.js';
-import { f32, permute } from '../src/cpu/float32.js';
+import { f32, permute, K_289 } from '../src/cpu/float32.js';
 import { wrap } from '../src/cpu/tiling.js';
 import { shellAt, metricLength } from '../src/cpu/smooth.js';
-import { cellDelta, cellOf } from '../src/cpu/nearest-cells.js';
+import { cellDelta, cellHash, cellOf, cellOffset } from '../src/cpu/nearest-cells.js';
 
 /** The tiled family and metric code of a configurable call's options, as the CPU entry points read them. */
 export const configuredOf = (drawn, { period, seed, metric = 'euclidean', minkowski = 3 }) => ({
@@ -74,3 +74,33 @@ export function shellSmooth(drawn, k) {
   };
 }
 
+
+/**
+ * cellularPeriodic3DCell's result over one 3D shell alone: its nearest two points (the first
+ * strictly nearest in the GLSL's loop order), where they lie, and their cells' values, as
+ * src/cpu/cell.js writes them.
+ */
+export function shellCells(drawn, k) {
+  return (p, jitter, options) => {
+    const { family, metric } = configuredOf(drawn, options);
+    const point = Array.from(p);
+    const { pi, pf } = cellOf(point, family);
+    const j = f32(jitter);
+    let first = { d: Infinity, c: null };
+    let second = { d: Infinity, c: null };
+    for (const c of shellAt(3, k)) {
+      const v = cellDelta(pi, pf, c, j, family);
+      const d = compare3(v[0], v[1], v[2], metric);
+      if (d < first.d) [first, second] = [{ d, c }, first];
+      else if (d < second.d) second = { d, c };
+    }
+    const hashes = [first, second].map(({ c }) => cellHash(pi, c, family));
+    const where = ({ c }, h) => c.map((ci, axis) => f32(Math.floor(f32(point[axis])) + f32(f32(ci + 0.5) - f32(j * cellOffset(h, 3)[axis]))));
+    return {
+      F: [distance(first.d, metric), distance(second.d, metric)],
+      nearest: where(first, hashes[0]),
+      second: where(second, hashes[1]),
+      value: hashes.map((h) => f32(permute(h) * K_289)),
+    };
+  };
+}

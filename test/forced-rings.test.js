@@ -19,7 +19,7 @@ import { cellDelta, cellOf } from '../src/cpu/nearest-cells.js';
 import { webgl2 } from './gl.js';
 import { describeDeltas, expectAgreement, measure, pointsAround } from './gpu-compare.js';
 import { SETTINGS } from './periodic-settings.js';
-import { FAR_METRICS, configuredOf, shellLowest, shellSmooth } from './far-shells.js';
+import { FAR_METRICS, configuredOf, shellCells, shellLowest, shellSmooth } from './far-shells.js';
 
 const TOLERANCE = 1e-5;
 const EVERY_METRIC = [{ metric: 'euclidean' }, { metric: 'manhattan' }, { metric: 'chebyshev' }, { metric: 'minkowski', minkowski: 3 }, { metric: 'minkowski', minkowski: 1.1 }];
@@ -191,6 +191,7 @@ const FAR_SHELLS = [
   ['cellular3D', 'the shell three away', [[SHELL_3D, 'bool shell = true; compared = vec2(10000.0);']], shellLowest('cellularPeriodic3D', 3, 2)],
   ['cellular4D', 'the shell three away', [[SHELL3_4D, 'bool shell3 = true; compared = vec2(10000.0);'], [SHELL4_4D, 'bool shell4 = false;']], shellLowest('cellularPeriodic4D', 3, 2)],
   ['cellular4D', 'the shell four away', [[SHELL3_4D, 'bool shell3 = false;'], [SHELL4_4D, 'bool shell4 = true; compared = vec2(10000.0);']], shellLowest('cellularPeriodic4D', 4, 2)],
+  ['cellular3DCell', 'the shell three away', [['bool shell = ring && dist.x > cellularOutsideBlock(Pc, 1.0, jitter);', 'bool shell = true; dist = vec2(10000.0);']], shellCells('cellularPeriodic3DCell', 3)],
   ['cellular3DF3', 'the shell three away', [['bool shell = ring && F.x > cellularOutsideBlock(Pc, 1.0, jitter);', 'bool shell = true; F = vec3(10000.0);']], shellLowest('cellularPeriodic3DF3', 3, 3)],
   ['cellular3DSmooth', 'the shell three away', [['bool shell = nearest > cellularOutsideBlock(Pc, 1.0, jitter);', 'bool shell = true; nearest = 100.0; sum = 0.0;']], shellSmooth('cellularPeriodic3DSmooth', 3)],
 ];
