@@ -2,7 +2,8 @@
 // float64 brute force, and the same on the GPU as on the CPU reference.
 import { afterAll, describe, expect, test } from 'vitest';
 import * as cpu from '../src/cpu/index.js';
-import { edgeSearch } from '../src/cpu/edge.js';
+import { bisectorDistance as bisector32, edgeSearch } from '../src/cpu/edge.js';
+import { cellDelta, nearestCells } from '../src/cpu/nearest-cells.js';
 import { catalogue } from '../src/catalogue.js';
 import { createFloatTarget, createProgramFromSources, renderProgramSources } from '../src/index.js';
 import { webgl2 } from './gl.js';
@@ -123,18 +124,14 @@ test('cellular3DEdge finds a face whose points are 3 cubes apart', () => {
   expectAgreement(compare(webgl2(), 'cellular3DEdge', new Float32Array(P), { jitter: 1 }), `cellular3DEdge at P ${P}`, TOLERANCE);
 });
 
-// The outer ring is searched only where the bound asks for it, which no test point reaches;
-// here the GLSL is drawn with its condition forced true, against the CPU with the ring forced.
-test.each([
-  ['cellular2DEdge', 2],
-  ['cellular3DEdge', 3],
-])('%s with the outer ring always searched matches the CPU on the GPU', (variant, components) => {
+/**
+ * Draws `variant` with its fragment source patched over a 32x32 view and returns the largest
+ * |GPU - CPU| against `reference` (P, jitter, pixel x, pixel y) at the pixel centres.
+ */
+function patchedDifference(variant, components, patch, reference) {
   const gl = webgl2();
-  // The outer ring's test, wherever the search states it.
-  const condition = 'F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter';
   const sources = renderProgramSources(variant, 'value');
-  expect(sources.fragment).toContain(condition);
-  const program = createProgramFromSources(gl, { ...sources, fragment: sources.fragment.replace(condition, 'true') });
+  const program = createProgramFromSources(gl, { ...sources, fragment: patch(sources.fragment) });
   const SIDE = 32;
   const view = { scale: 1 / 8, offset: [5, -3], z: 0.75, jitter: 1 };
   const target = createFloatTarget(gl, SIDE, SIDE);
@@ -160,8 +157,133 @@ test.each([
     for (let x = 0; x < SIDE; x++) {
       // A power-of-two scale keeps the pixel centres exact: the GPU sees these P.
       const P = [(x + 0.5) * view.scale + view.offset[0], (y + 0.5) * view.scale + view.offset[1], view.z].slice(0, components);
-      max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - edgeSearch(P, view.jitter, catalogue[variant].block, 'always').edge));
+      max = Math.max(max, Math.abs(pixels[(y * SIDE + x) * 4] - reference(P, view.jitter, x, y)));
     }
   }
-  expect(max, `${variant}, outer ring forced: ${SIDE * SIDE} pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
+  return max;
+}
+
+// The outer ring is searched only where the bound asks for it, which no test point reaches;
+// here the GLSL is drawn with its condition forced true, against the CPU with the ring forced.
+test.each([
+  ['cellular2DEdge', 2],
+  ['cellular3DEdge', 3],
+])('%s with the outer ring always searched matches the CPU on the GPU', (variant, components) => {
+  // The outer ring's test, wherever the search states it.
+  const condition = 'F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter';
+  const patch = (fragment) => {
+    expect(fragment).toContain(condition);
+    return fragment.replace(condition, 'true');
+  };
+  const max = patchedDifference(variant, components, patch, (P, jitter) => edgeSearch(P, jitter, catalogue[variant].block, 'always').edge);
+  expect(max, `${variant}, outer ring forced: 1024 pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
+});
+
+// GLSL ES 1.00 allows only constant trip counts: there the rings' loop runs every pass and its
+// body tests n < count. Drawn with those definitions, at natural conditions.
+test.each([
+  ['cellular2DEdge', 2],
+  ['cellular3DEdge', 3],
+])('%s with GLSL ES 1.00\'s constant trip counts matches the CPU on the GPU', (variant, components) => {
+  const definitions = [
+    ['#define CELLULAR_RING(count, taken) ((taken) ? (count) : 0)', '#define CELLULAR_RING(count, taken) (count)'],
+    ['#define CELLULAR_TRIPS(most, count) (count)', '#define CELLULAR_TRIPS(most, count) (most)'],
+  ];
+  const patch = (fragment) =>
+    definitions.reduce((patched, [from, to]) => {
+      expect(patched).toContain(from);
+      return patched.replace(from, to);
+    }, fragment);
+  const max = patchedDifference(variant, components, patch, (P, jitter) => cpu[variant](P, jitter));
+  expect(max, `${variant}, ES 1.00 trip counts: 1024 pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
+});
+
+// The ring 2 cells (shell 2 cubes) away lowers the edge at about 1 point in 10^4, too few for
+// the random points above to try its side-by-side (face-by-face) loop. Its lines, as the
+// search states them, and with every side's test passed and the rest dropped, so that what
+// the GPU returns is the least bisector distance over the cells that loop visits.
+const RING_2 = {
+  cellular2DEdge: ['int count = cellular2DRing2Sides(Pf - 0.5, F1 + 2.0 * edge, jitter, order);', 'bool ring3 = F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter;'],
+  cellular3DEdge: ['int count = cellular3DShell2Faces(Pc, F1 + 2.0 * edge, jitter, faceAxis, faceSign);', 'bool shell3 = F1 + 2.0 * edge > 2.5 - (3.0 / 7.0) * jitter;'],
+};
+
+test.each([
+  ['cellular2DEdge', 2],
+  ['cellular3DEdge', 3],
+])('%s: the ring 2 away, every side taken, visits each of its cells', (variant, components) => {
+  const [countLine, outerLine] = RING_2[variant];
+  const patch = (fragment) => {
+    expect(fragment).toContain(countLine);
+    expect(fragment).toContain(outerLine);
+    const taken = countLine.replace('F1 + 2.0 * edge', '100.0') + ' edge = 100.0;';
+    return fragment.replace(countLine, taken).replace(outerLine, outerLine.replace(/=.*;/, '= false;'));
+  };
+  // The CPU: the least float32 bisector distance over the ring's cells, a's own excepted.
+  const ring = [];
+  const offsets = (c) => (c.length === components ? [c] : [-2, -1, 0, 1, 2].flatMap((v) => offsets([...c, v])));
+  for (const c of offsets([])) if (Math.max(...c.map(Math.abs)) === 2) ring.push(c);
+  const ringEdge = (P, jitter) => {
+    const { nearest, pi, pf } = nearestCells(P, jitter, catalogue[variant].block);
+    const a = cellDelta(pi, pf, nearest, jitter);
+    let edge = 100;
+    for (const c of ring) if (c.some((v, axis) => v !== nearest[axis])) edge = Math.min(edge, bisector32(a, cellDelta(pi, pf, c, jitter)));
+    return Math.max(edge, 0);
+  };
+  const max = patchedDifference(variant, components, patch, ringEdge);
+  expect(max, `${variant}, the ring 2 away alone: 1024 pixels, max |Δ| ${max.toExponential(2)}`).toBeLessThanOrEqual(TOLERANCE);
+});
+
+// And at natural conditions, points where that ring lowers the edge by more than 1e-3 (found
+// in float64 near cell corners, where it can): a side skipped that was needed shows here.
+test.each([
+  ['cellular2DEdge', 2, 32],
+  ['cellular3DEdge', 3, 8],
+])('%s matches the CPU where the ring 2 away shapes the edge', { timeout: 60000 }, (variant, components, wanted) => {
+  const candidates = randomPoints(components * 61, 400000, components, 0, 140);
+  const found = [];
+  for (let n = 0; found.length < wanted * components && n < 400000; n++) {
+    // Each coordinate moved to within 0.12 of its cell's nearer corner.
+    const P = Array.from(candidates.subarray(n * components, (n + 1) * components), (v) => {
+      const cell = Math.floor(v);
+      const u = (v - cell) * 0.24;
+      return Math.fround(u < 0.12 ? cell + u : cell + 1.12 - u);
+    });
+    if (exactEdge(P, 1, 2).edge < exactEdge(P, 1, 1).edge - 1e-3) found.push(...P);
+  }
+  expect(found.length, `${variant}: points found`).toBe(wanted * components);
+  expectAgreement(compare(webgl2(), variant, new Float32Array(found), { jitter: 1 }), `${variant} where the ring 2 away counts`, TOLERANCE);
+});
+
+// Which cells that loop visits, all sides taken: each pixel asks for one cell T of the 5x5
+// (5x5x5) block, from its position, and the fold is patched to the least squared distance
+// from a visited cell to T: 0 exactly where T was visited, at every P's order of the sides.
+const FOLD_LINE = {
+  cellular2DEdge: ['if (n < count) cellular2DEdgeFold(edge, a, Pi, Pf, c, jitter);', 'vec2(mod(floor(gl_FragCoord.xy), 5.0)) - 2.0'],
+  cellular3DEdge: [
+    'cellular3DEdgeFold(edge, a, Pi, Pc, c, jitter);',
+    'vec3(mod(floor(gl_FragCoord.xy), 5.0), mod(floor(gl_FragCoord.x / 5.0) + floor(gl_FragCoord.y / 5.0), 5.0)) - 2.0',
+  ],
+};
+
+test.each([
+  ['cellular2DEdge', 2],
+  ['cellular3DEdge', 3],
+])('%s: the ring 2 away, every side taken, visits each of its cells and none of the block', (variant, components) => {
+  const [countLine, outerLine] = RING_2[variant];
+  const [foldLine, target] = FOLD_LINE[variant];
+  const patch = (fragment) => {
+    for (const line of [countLine, outerLine, foldLine]) expect(fragment).toContain(line);
+    const taken = countLine.replace('F1 + 2.0 * edge', '100.0') + ' edge = 100.0;';
+    const visit = foldLine.replace(/cellular\dDEdgeFold\([^;]*\);/, `{ ${components === 2 ? 'vec2' : 'vec3'} T = ${target}; edge = min(edge, dot(c - T, c - T)); }`);
+    return fragment.replace(countLine, taken).replace(outerLine, outerLine.replace(/=.*;/, '= false;')).replace(foldLine, visit);
+  };
+  const ring = [];
+  const offsets = (c) => (c.length === components ? [c] : [-2, -1, 0, 1, 2].flatMap((v) => offsets([...c, v])));
+  for (const c of offsets([])) if (Math.max(...c.map(Math.abs)) === 2) ring.push(c);
+  const nearestVisited = (P, jitter, x, y) => {
+    const T = [x % 5, y % 5, (Math.floor(x / 5) + Math.floor(y / 5)) % 5].slice(0, components).map((v) => v - 2);
+    return Math.min(...ring.map((c) => c.reduce((sum, v, axis) => sum + (v - T[axis]) ** 2, 0)));
+  };
+  const max = patchedDifference(variant, components, patch, nearestVisited);
+  expect(max, `${variant}, the cells the ring 2 loop visits: 1024 pixels, max |Δ| ${max}`).toBe(0);
 });

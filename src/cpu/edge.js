@@ -5,7 +5,7 @@ import { f32, THREE_SEVENTHS } from './float32.js';
 import { nearestCells, cellDelta } from './nearest-cells.js';
 
 /** P's distance to the bisector of a and b, given as P minus each point. */
-function bisectorDistance(a, b) {
+export function bisectorDistance(a, b) {
   let lengthSquared = 0;
   for (let axis = 0; axis < a.length; axis++) lengthSquared = f32(lengthSquared + f32(f32(b[axis] - a[axis]) ** 2));
   const length = f32(Math.sqrt(lengthSquared));
