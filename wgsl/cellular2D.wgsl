@@ -36,7 +36,9 @@ fn cellular2DColumn(Pf: vec2f, Piy: f32, hx: f32, i: f32, jitter: f32) -> vec3f 
   return cellular2DColumnDistances(Pf, cellular2DColumnHash(hx, Piy), i, jitter);
 }
 
-fn cellular2D(P: vec2f, jitter: f32) -> vec2f {
+// The squared distances of the 3x3 block: left, middle and right are the columns at x
+// offsets -1, 0, 1, their lanes the y offsets -1, 0, 1.
+fn cellular2DBlock(P: vec2f, jitter: f32, left: ptr<function, vec3f>, middle: ptr<function, vec3f>, right: ptr<function, vec3f>) {
   let Pi = cellularMod289v2(floor(P));
   let Pf = fract(P);
   let hx = cellularPermutev3(Pi.x + vec3f(-1.0, 0.0, 1.0));
@@ -45,11 +47,23 @@ fn cellular2D(P: vec2f, jitter: f32) -> vec2f {
   let hLeft = cellular2DColumnHash(hx.x, Pi.y);
   let hMiddle = cellular2DColumnHash(hx.y, Pi.y);
   let hRight = cellular2DColumnHash(hx.z, Pi.y);
-  let left = cellular2DColumnDistances(Pf, hLeft, -1.0, jitter);
-  let middle = cellular2DColumnDistances(Pf, hMiddle, 0.0, jitter);
-  let right = cellular2DColumnDistances(Pf, hRight, 1.0, jitter);
+  *left = cellular2DColumnDistances(Pf, hLeft, -1.0, jitter);
+  *middle = cellular2DColumnDistances(Pf, hMiddle, 0.0, jitter);
+  *right = cellular2DColumnDistances(Pf, hRight, 1.0, jitter);
+}
+
+// The smallest and second-smallest of the block's squared distances.
+fn cellular2DLowestTwo(left: vec3f, middle: vec3f, right: vec3f) -> vec2f {
   var lo = min(left, middle);
   var hi = max(left, middle);
   cellularKeepTwo(&lo, &hi, right);
-  return sqrt(cellularLowestTwoPairv3(lo, hi));
+  return cellularLowestTwoPairv3(lo, hi);
+}
+
+fn cellular2D(P: vec2f, jitter: f32) -> vec2f {
+  var left: vec3f;
+  var middle: vec3f;
+  var right: vec3f;
+  cellular2DBlock(P, jitter, &left, &middle, &right);
+  return sqrt(cellular2DLowestTwo(left, middle, right));
 }
