@@ -34,7 +34,9 @@ fn cellular3DRow(Pc: vec3f, hxy: vec3f, Piz: f32, j: f32, k: f32, jitter: f32) -
   return cellular3DRowDistances(Pc, cellularPermutev3(hxy + Piz + k), j, k, jitter);
 }
 
-fn cellular3D(P: vec3f, jitter: f32) -> vec2f {
+// The squared distances of the 3x3x3 block: rows[3 (k + 1) + j + 1] holds the row of cubes
+// at offsets (-1..1, j, k), its lanes the x offsets.
+fn cellular3DBlock(P: vec3f, jitter: f32, rows: ptr<function, array<vec3f, 9>>) {
   let Pi = cellularMod289v3(floor(P));
   let Pc = fract(P) - 0.5;
   let hx = cellularPermutev3(Pi.x + vec3f(-1.0, 0.0, 1.0));
@@ -52,16 +54,33 @@ fn cellular3D(P: vec3f, jitter: f32) -> vec2f {
   let hBelowFront = cellularPermutev3(hxyBelow + Pi.z + 1.0);
   let hLevelFront = cellularPermutev3(hxyLevel + Pi.z + 1.0);
   let hAboveFront = cellularPermutev3(hxyAbove + Pi.z + 1.0);
-  let d0 = cellular3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
-  let d1 = cellular3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
-  var lo = min(d0, d1);
-  var hi = max(d0, d1);
-  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter));
-  cellularKeepTwo(&lo, &hi, cellular3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter));
-  return sqrt(cellularLowestTwoPairv3(lo, hi));
+  (*rows)[0] = cellular3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
+  (*rows)[1] = cellular3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
+  (*rows)[2] = cellular3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter);
+  (*rows)[3] = cellular3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter);
+  (*rows)[4] = cellular3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter);
+  (*rows)[5] = cellular3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter);
+  (*rows)[6] = cellular3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter);
+  (*rows)[7] = cellular3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter);
+  (*rows)[8] = cellular3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter);
+}
+
+// The smallest and second-smallest of the block's squared distances.
+fn cellular3DLowestTwo(rows: array<vec3f, 9>) -> vec2f {
+  var lo = min(rows[0], rows[1]);
+  var hi = max(rows[0], rows[1]);
+  cellularKeepTwo(&lo, &hi, rows[2]);
+  cellularKeepTwo(&lo, &hi, rows[3]);
+  cellularKeepTwo(&lo, &hi, rows[4]);
+  cellularKeepTwo(&lo, &hi, rows[5]);
+  cellularKeepTwo(&lo, &hi, rows[6]);
+  cellularKeepTwo(&lo, &hi, rows[7]);
+  cellularKeepTwo(&lo, &hi, rows[8]);
+  return cellularLowestTwoPairv3(lo, hi);
+}
+
+fn cellular3D(P: vec3f, jitter: f32) -> vec2f {
+  var rows: array<vec3f, 9>;
+  cellular3DBlock(P, jitter, &rows);
+  return sqrt(cellular3DLowestTwo(rows));
 }
