@@ -449,7 +449,8 @@ export function benchmarkSection() {
       'On a shared machine, `--clock cpu` times by the process\'s CPU time instead of the wall clock (with `LP_NUM_THREADS=0`, llvmpipe shades on the calling thread); ' +
       '`npm run bench:instructions` counts the operations of each function in the shader Mesa compiles (bench page, Instruction counts). ' +
       'On a headless NVIDIA machine, run it with `ANGLE_DEFAULT_PLATFORM=vulkan` after copying the system\'s ' +
-      '`libvulkan.so.1` into `node_modules/gl/build/Release`: headless-gl\'s ANGLE looks for the Vulkan loader only there.',
+      '`libvulkan.so.1` into `node_modules/gl/build/Release`: headless-gl\'s ANGLE looks for the Vulkan loader only there. ' +
+      '`scripts/device-bench.sh` does all of that and runs every GPU bench in one call on a machine with no Node or registry (its header lists what to carry).',
     '',
     ...runs.flatMap((run) => [run, '']),
     wgslText(),
