@@ -98,6 +98,7 @@ const SMOOTHNESS = [0, 0.25, 0.5, 1];
 const TILE = { variant: 'cellular2D', output: 'F2-F1', configurable: true };
 const PERIOD = [5, 5];
 const CELL_PERIOD = [4, 4];
+const INT_SEEDS = [0, 1, -1, 2 ** 31 - 1];
 const W_PERIOD = 3; // cellularPeriodic4D's w period in periodic-4d.png
 const FRACTAL = { octaves: 5, lacunarity: 2, gain: 0.5, scale: 1 / 64 };
 const FAR = 4e6; // float32 steps are a quarter cell there
@@ -176,6 +177,8 @@ const pictures = {
       ],
     ];
   },
+  // The integer hash's int32 seeds: 0 (the unseeded pattern), 1, -1 and 2^31 - 1, the same cells.
+  'int-seeds.png': () => [INT_SEEDS.map((seed) => stretched(drawn({ variant: 'cellular2DInt', output: 'F1' }, { seed })))],
   // 4D. Top: a loop, (z, w) on a circle of radius LOOP_RADIUS at 0, 1/4, 1/2, 3/4 and 1 turn:
   // the last panel is the first. Bottom: 3D noise changing in time, w = 0 to 1 at z = 0.5.
   'animation-4d.png': () => [
