@@ -11,6 +11,7 @@ import { createCpuBackend } from './cpu-backend.js';
 import { createGLBackend, openHeadlessGL } from './gl-backend.js';
 import { encodePng, writeFileAtomically } from './png.js';
 import { CellularError } from '../checks.js';
+import { catalogue } from '../catalogue.js';
 
 const error = (text) => process.stderr.write(`webgl-cellular: ${text}\n`);
 
@@ -36,7 +37,9 @@ async function main(argv) {
   const log = options.quiet ? () => {} : error;
   const { width, height, variant, output, depth, file } = options;
   const backend = await chooseBackend(options, log);
-  log(`rendering ${width}×${height} ${variant} ${output}${options.ramp ? ` through ${options.ramp}` : ''} with ${backend.name}`);
+  // A tiling option draws the function's configurable form: say which.
+  const drawn = options.configurable && catalogue[variant].configurable ? ` (as ${catalogue[variant].configurable})` : '';
+  log(`rendering ${width}×${height} ${variant}${drawn} ${output}${options.ramp ? ` through ${options.ramp}` : ''} with ${backend.name}`);
   let values;
   try {
     values = await bake(options, backend, log);
