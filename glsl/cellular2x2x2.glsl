@@ -15,24 +15,17 @@
 // Feature points sit around each cube's lower corner, not its centre.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
+#include "cellular-point3D.glsl"
 #include "cellular-sort.glsl"
 #ifndef CELLULAR_2X2X2_GLSL
 #define CELLULAR_2X2X2_GLSL
 
-// The feature points' offsets, before jitter, of the four cubes whose hashes are h.
-void cellular2x2x2Offsets(vec4 h, out vec4 ox, out vec4 oy, out vec4 oz) {
-  ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
-}
-
-// Squared distances from Pf to the feature points of the layer of cubes at z offset k,
-// whose offsets are (ox, oy, oz); the lanes are the cubes (0,0), (1,0), (0,1), (1,1).
-vec4 cellular2x2x2Layer(vec3 Pf, vec4 ox, vec4 oy, vec4 oz, float k, float jitter) {
-  vec4 dx = Pf.x - vec4(0.0, 1.0, 0.0, 1.0) + jitter * ox;
-  vec4 dy = Pf.y - vec4(0.0, 0.0, 1.0, 1.0) + jitter * oy;
-  vec4 dz = Pf.z - k + jitter * oz;
-  return dx * dx + dy * dy + dz * dz;
+// P minus the feature points of the layer of cubes at z offset k, whose offsets are
+// (ox, oy, oz); the lanes are the cubes (0,0), (1,0), (0,1), (1,1).
+void cellular2x2x2Deltas(vec3 Pf, vec4 ox, vec4 oy, vec4 oz, float k, float jitter, out vec4 dx, out vec4 dy, out vec4 dz) {
+  dx = Pf.x - vec4(0.0, 1.0, 0.0, 1.0) + jitter * ox;
+  dy = Pf.y - vec4(0.0, 0.0, 1.0, 1.0) + jitter * oy;
+  dz = Pf.z - k + jitter * oz;
 }
 
 vec2 cellular2x2x2(vec3 P, float jitter) {
@@ -40,15 +33,18 @@ vec2 cellular2x2x2(vec3 P, float jitter) {
   vec3 Pf = fract(P);
   vec4 hxy = cellularPermute(Pi.x + vec4(0.0, 1.0, 0.0, 1.0));
   hxy = cellularPermute(hxy + Pi.y + vec4(0.0, 0.0, 1.0, 1.0));
-  // Both layers' hashes, then both layers' offsets, then the distances: the independent
-  // chains side by side overlap (llvmpipe: 1.1x layer by layer; same values).
+  // Each stage for both layers before the next (hashes, offsets, deltas, distances): the
+  // independent chains side by side overlap (llvmpipe: 1.1x layer by layer; same values).
   vec4 hNear = cellularPermute(hxy + Pi.z + 0.0);
   vec4 hFar = cellularPermute(hxy + Pi.z + 1.0);
   vec4 oxNear, oyNear, ozNear, oxFar, oyFar, ozFar;
-  cellular2x2x2Offsets(hNear, oxNear, oyNear, ozNear);
-  cellular2x2x2Offsets(hFar, oxFar, oyFar, ozFar);
-  vec4 near = cellular2x2x2Layer(Pf, oxNear, oyNear, ozNear, 0.0, jitter);
-  vec4 far = cellular2x2x2Layer(Pf, oxFar, oyFar, ozFar, 1.0, jitter);
+  cellular3DOffsets(hNear, oxNear, oyNear, ozNear);
+  cellular3DOffsets(hFar, oxFar, oyFar, ozFar);
+  vec4 dxNear, dyNear, dzNear, dxFar, dyFar, dzFar;
+  cellular2x2x2Deltas(Pf, oxNear, oyNear, ozNear, 0.0, jitter, dxNear, dyNear, dzNear);
+  cellular2x2x2Deltas(Pf, oxFar, oyFar, ozFar, 1.0, jitter, dxFar, dyFar, dzFar);
+  vec4 near = dxNear * dxNear + dyNear * dyNear + dzNear * dzNear;
+  vec4 far = dxFar * dxFar + dyFar * dyFar + dzFar * dzFar;
   return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
 }
 

@@ -30,9 +30,10 @@
 // layer of block cubes at z offset k; i, j are the lanes' x and y offsets, hxy their hash.
 vec4 cellular2x2x2ExactLayer(vec3 Pc, vec4 hxy, vec4 i, vec4 j, float Piz, float k, float jitter) {
   vec4 h = cellularPermute(hxy + Piz + k);
-  vec4 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  vec4 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  vec4 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec4 ox;
+  vec4 oy;
+  vec4 oz;
+  cellular3DOffsets(h, ox, oy, oz);
   vec4 dx = Pc.x - i + jitter * ox;
   vec4 dy = Pc.y - j + jitter * oy;
   vec4 dz = Pc.z - k + jitter * oz;

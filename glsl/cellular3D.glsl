@@ -16,6 +16,7 @@
 // jitter. F2 can, rarely, miss a point two cells away at jitter near 1.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
+#include "cellular-point3D.glsl"
 #include "cellular-sort.glsl"
 #ifndef CELLULAR_3D_GLSL
 #define CELLULAR_3D_GLSL
@@ -23,9 +24,10 @@
 // P minus the feature points of the row of cubes at offsets (-1..1, j, k), whose hashes are
 // h (Pc is P relative to its cube's centre; the lanes are the x offsets): parts dx, dy, dz.
 void cellular3DRowDeltas(vec3 Pc, vec3 h, float j, float k, float jitter, out vec3 dx, out vec3 dy, out vec3 dz) {
-  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 ox;
+  vec3 oy;
+  vec3 oz;
+  cellular3DOffsets(h, ox, oy, oz);
   dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
   dy = Pc.y - j + jitter * oy;
   dz = Pc.z - k + jitter * oz;
@@ -54,8 +56,9 @@ void cellular3DBlockDeltas(vec3 P, float jitter, out vec3 dx[9], out vec3 dy[9],
   vec3 hxyBelow = cellularPermute(hx + Pi.y - 1.0);
   vec3 hxyLevel = cellularPermute(hx + Pi.y);
   vec3 hxyAbove = cellularPermute(hx + Pi.y + 1.0);
-  // Every hash before any distance: the nine hash chains are independent, and side by
-  // side they overlap (llvmpipe: 1.3x the row-by-row order; same values).
+  // Each stage for all 27 cubes before the next (hashes, offsets, then the deltas axis by
+  // axis): the independent chains side by side overlap (llvmpipe: 1.3x the row-by-row
+  // order, and 1.02x over offsets and deltas row by row; same values).
   vec3 hBelowBack = cellularPermute(hxyBelow + Pi.z - 1.0);
   vec3 hLevelBack = cellularPermute(hxyLevel + Pi.z - 1.0);
   vec3 hAboveBack = cellularPermute(hxyAbove + Pi.z - 1.0);
@@ -65,15 +68,46 @@ void cellular3DBlockDeltas(vec3 P, float jitter, out vec3 dx[9], out vec3 dy[9],
   vec3 hBelowFront = cellularPermute(hxyBelow + Pi.z + 1.0);
   vec3 hLevelFront = cellularPermute(hxyLevel + Pi.z + 1.0);
   vec3 hAboveFront = cellularPermute(hxyAbove + Pi.z + 1.0);
-  cellular3DRowDeltas(Pc, hBelowBack, -1.0, -1.0, jitter, dx[0], dy[0], dz[0]);
-  cellular3DRowDeltas(Pc, hLevelBack, 0.0, -1.0, jitter, dx[1], dy[1], dz[1]);
-  cellular3DRowDeltas(Pc, hAboveBack, 1.0, -1.0, jitter, dx[2], dy[2], dz[2]);
-  cellular3DRowDeltas(Pc, hBelow, -1.0, 0.0, jitter, dx[3], dy[3], dz[3]);
-  cellular3DRowDeltas(Pc, hLevel, 0.0, 0.0, jitter, dx[4], dy[4], dz[4]);
-  cellular3DRowDeltas(Pc, hAbove, 1.0, 0.0, jitter, dx[5], dy[5], dz[5]);
-  cellular3DRowDeltas(Pc, hBelowFront, -1.0, 1.0, jitter, dx[6], dy[6], dz[6]);
-  cellular3DRowDeltas(Pc, hLevelFront, 0.0, 1.0, jitter, dx[7], dy[7], dz[7]);
-  cellular3DRowDeltas(Pc, hAboveFront, 1.0, 1.0, jitter, dx[8], dy[8], dz[8]);
+  // Named, not arrays: llvmpipe runs local arrays 3 % slower here (same values).
+  vec3 ox0, ox1, ox2, ox3, ox4, ox5, ox6, ox7, ox8;
+  vec3 oy0, oy1, oy2, oy3, oy4, oy5, oy6, oy7, oy8;
+  vec3 oz0, oz1, oz2, oz3, oz4, oz5, oz6, oz7, oz8;
+  cellular3DOffsets(hBelowBack, ox0, oy0, oz0);
+  cellular3DOffsets(hLevelBack, ox1, oy1, oz1);
+  cellular3DOffsets(hAboveBack, ox2, oy2, oz2);
+  cellular3DOffsets(hBelow, ox3, oy3, oz3);
+  cellular3DOffsets(hLevel, ox4, oy4, oz4);
+  cellular3DOffsets(hAbove, ox5, oy5, oz5);
+  cellular3DOffsets(hBelowFront, ox6, oy6, oz6);
+  cellular3DOffsets(hLevelFront, ox7, oy7, oz7);
+  cellular3DOffsets(hAboveFront, ox8, oy8, oz8);
+  dx[0] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox0;
+  dx[1] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox1;
+  dx[2] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox2;
+  dx[3] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox3;
+  dx[4] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox4;
+  dx[5] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox5;
+  dx[6] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox6;
+  dx[7] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox7;
+  dx[8] = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox8;
+  dy[0] = Pc.y + 1.0 + jitter * oy0;
+  dy[1] = Pc.y + jitter * oy1;
+  dy[2] = Pc.y - 1.0 + jitter * oy2;
+  dy[3] = Pc.y + 1.0 + jitter * oy3;
+  dy[4] = Pc.y + jitter * oy4;
+  dy[5] = Pc.y - 1.0 + jitter * oy5;
+  dy[6] = Pc.y + 1.0 + jitter * oy6;
+  dy[7] = Pc.y + jitter * oy7;
+  dy[8] = Pc.y - 1.0 + jitter * oy8;
+  dz[0] = Pc.z + 1.0 + jitter * oz0;
+  dz[1] = Pc.z + 1.0 + jitter * oz1;
+  dz[2] = Pc.z + 1.0 + jitter * oz2;
+  dz[3] = Pc.z + jitter * oz3;
+  dz[4] = Pc.z + jitter * oz4;
+  dz[5] = Pc.z + jitter * oz5;
+  dz[6] = Pc.z - 1.0 + jitter * oz6;
+  dz[7] = Pc.z - 1.0 + jitter * oz7;
+  dz[8] = Pc.z - 1.0 + jitter * oz8;
 }
 
 // The squared lengths of cellular3DBlockDeltas' deltas, row by row.

@@ -25,6 +25,7 @@
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.glsl"
+#include "cellular-point3D.glsl"
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"
 #include "cellular-wrap.glsl"
@@ -37,9 +38,10 @@
 // hash, iz the wrapped z index of layer k.
 vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float j, float k, float jitter) {
   vec3 h = cellularPermute(hxy + iz);
-  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 ox;
+  vec3 oy;
+  vec3 oz;
+  cellular3DOffsets(h, ox, oy, oz);
   vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
   vec3 dy = Pc.y - j + jitter * oy;
   vec3 dz = Pc.z - k + jitter * oz;
@@ -52,10 +54,8 @@ float cellularPeriodic3DPoint(vec3 Pi, vec3 Pc, vec3 c, vec3 period, float seed,
   float hx = cellularPermute(cellularPermute(cellularWrap(Pi.x + c.x, period.x)) + cellularWrap(seed, 17.0));
   float hxy = cellularPermute(hx + cellularWrap(Pi.y + c.y, period.y));
   float h = cellularPermute(hxy + cellularWrap(Pi.z + c.z, period.z));
-  float dx = Pc.x - c.x + jitter * (fract(h * (1.0 / 7.0)) - (3.0 / 7.0));
-  float dy = Pc.y - c.y + jitter * (cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
-  float dz = Pc.z - c.z + jitter * (floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
-  return cellularMetric(vec3(dx), vec3(dy), vec3(dz)).x;
+  vec3 d = Pc - c + jitter * cellular3DOffset(h);
+  return cellularMetric(vec3(d.x), vec3(d.y), vec3(d.z)).x;
 }
 
 vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {

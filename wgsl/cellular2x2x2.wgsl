@@ -13,14 +13,16 @@
 // Feature points sit around each cube's lower corner, not its centre.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.wgsl"
+#include "cellular-point3D.wgsl"
 #include "cellular-sort.wgsl"
 
 // Squared distances from Pf to the feature points of the layer of cubes at z offset k,
 // whose hashes are h; the lanes are the cubes (0,0), (1,0), (0,1), (1,1).
 fn cellular2x2x2Layer(Pf: vec3f, h: vec4f, k: f32, jitter: f32) -> vec4f {
-  let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  let oy = cellularMod7v4(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  let o = cellular3DOffsetsv4(h);
+  let ox = o[0];
+  let oy = o[1];
+  let oz = o[2];
   let dx = Pf.x - vec4f(0.0, 1.0, 0.0, 1.0) + jitter * ox;
   let dy = Pf.y - vec4f(0.0, 0.0, 1.0, 1.0) + jitter * oy;
   let dz = Pf.z - k + jitter * oz;

@@ -28,9 +28,10 @@
 // layer of block cubes at z offset k; i, j are the lanes' x and y offsets, hxy their hash.
 fn cellular2x2x2ExactLayer(Pc: vec3f, hxy: vec4f, i: vec4f, j: vec4f, Piz: f32, k: f32, jitter: f32) -> vec4f {
   let h = cellularPermutev4(hxy + Piz + k);
-  let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  let oy = cellularMod7v4(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  let o = cellular3DOffsetsv4(h);
+  let ox = o[0];
+  let oy = o[1];
+  let oz = o[2];
   let dx = Pc.x - i + jitter * ox;
   let dy = Pc.y - j + jitter * oy;
   let dz = Pc.z - k + jitter * oz;

@@ -15,14 +15,16 @@
 // can, rarely, miss a point two cells away at jitter near 1.
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.wgsl"
+#include "cellular-point3D.wgsl"
 #include "cellular-sort.wgsl"
 
 // Squared distances from Pc (P relative to its cube's centre) to the feature points of the
 // row of cubes at offsets (-1..1, j, k), whose hashes are h; the lanes are the x offsets.
 fn cellular3DRowDistances(Pc: vec3f, h: vec3f, j: f32, k: f32, jitter: f32) -> vec3f {
-  let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  let o = cellular3DOffsetsv3(h);
+  let ox = o[0];
+  let oy = o[1];
+  let oz = o[2];
   let dx = Pc.x - vec3f(-1.0, 0.0, 1.0) + jitter * ox;
   let dy = Pc.y - j + jitter * oy;
   let dz = Pc.z - k + jitter * oz;

@@ -27,6 +27,7 @@
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.wgsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.wgsl"
+#include "cellular-point3D.wgsl"
 #include "cellular-sort.wgsl"
 #include "cellular-metric.wgsl"
 #include "cellular-wrap.wgsl"
@@ -37,9 +38,10 @@
 // hash, iz the wrapped z index of layer k.
 fn cellularPeriodic3DRow(Pc: vec3f, hxy: vec3f, iz: f32, j: f32, k: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
   let h = cellularPermutev3(hxy + iz);
-  let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  let o = cellular3DOffsetsv3(h);
+  let ox = o[0];
+  let oy = o[1];
+  let oz = o[2];
   let dx = Pc.x - vec3f(-1.0, 0.0, 1.0) + jitter * ox;
   let dy = Pc.y - j + jitter * oy;
   let dz = Pc.z - k + jitter * oz;
@@ -52,10 +54,8 @@ fn cellularPeriodic3DPoint(Pi: vec3f, Pc: vec3f, c: vec3f, period: vec3f, seed: 
   let hx = cellularPermute(cellularPermute(cellularWrap(Pi.x + c.x, period.x)) + cellularWrap(seed, 17.0));
   let hxy = cellularPermute(hx + cellularWrap(Pi.y + c.y, period.y));
   let h = cellularPermute(hxy + cellularWrap(Pi.z + c.z, period.z));
-  let dx = Pc.x - c.x + jitter * (fract(h * (1.0 / 7.0)) - (3.0 / 7.0));
-  let dy = Pc.y - c.y + jitter * (cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0));
-  let dz = Pc.z - c.z + jitter * (floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
-  return cellularMetric3D(vec3f(dx), vec3f(dy), vec3f(dz), metric, minkowski).x;
+  let d = Pc - c + jitter * cellular3DOffset(h);
+  return cellularMetric3D(vec3f(d.x), vec3f(d.y), vec3f(d.z), metric, minkowski).x;
 }
 
 fn cellularPeriodic3D(P: vec3f, period: vec3f, seed: f32, jitter: f32, metric: u32, minkowski: f32) -> vec2f {
