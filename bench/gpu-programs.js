@@ -7,7 +7,7 @@ import { programTemplates } from '../src/generated/program.js';
 import { HEADER, outputSource } from '../src/webgl/sources.js';
 import { lygiaWorley } from './lygia.js';
 import { fragmentOf } from './evaluations.js';
-import { glslWorleyPeer, referenceFound, referencePeer } from './peers.js';
+import { glslWorleyPeer, referenceFound, referencePeer, referencePeerWithRuntimeJitter } from './peers.js';
 
 /** The four functions of the source document's table, each timed through every distance output. */
 const FUNCTIONS = ['cellular2D', 'cellular2x2', 'cellular3D', 'cellular2x2x2'];
@@ -131,14 +131,14 @@ export const FEATURE_FUNCTIONS = ['cellular2DCell', 'cellular2DEdge', 'cellular2
 /**
  * Every program of the K-evaluation bench, each summing `evaluations` calls per pixel: the
  * source document's four functions with runtime jitter and with their default jitter as a
- * literal, their counterparts in each peer (the reference code only where its folder
- * exists), the Cell, Edge and Grad functions, and the constant shader. An entry of ours has
- * `peers`: { reference, lygia, glsl-worley, literal, plain } ids of the rows it is compared with.
+ * literal, their counterparts in each peer (the reference code, as published and with its
+ * jitter made a uniform, only where its folder exists), the Cell, Edge and Grad functions, and the constant shader. An entry of ours has
+ * `peers`: { reference, 'reference, runtime jitter', lygia, glsl-worley, literal, plain } ids of the rows it is compared with.
  */
 export function evaluationPrograms(evaluations) {
   const programs = [];
   const withReference = referenceFound();
-  const none = { reference: null, lygia: null, 'glsl-worley': null, literal: null, plain: null };
+  const none = { reference: null, 'reference, runtime jitter': null, lygia: null, 'glsl-worley': null, literal: null, plain: null };
   for (const variant of FUNCTIONS) {
     const { dimension, defaultJitter } = catalogue[variant];
     const is3D = dimension === 3;
@@ -168,6 +168,14 @@ export function evaluationPrograms(evaluations) {
         is3D,
         jitter: defaultJitter,
         fragment: fragmentOf({ source, call: summedCall(`${name}(${point})`), evaluations }),
+      });
+      peers['reference, runtime jitter'] = `reference ${variant}, runtime jitter`;
+      programs.push({
+        id: peers['reference, runtime jitter'],
+        label: `reference ${name}(vec${dimension}) for ${variant}, its #define made the runtime jitter ${defaultJitter}`,
+        is3D,
+        jitter: defaultJitter,
+        fragment: fragmentOf({ source: referencePeerWithRuntimeJitter(variant).source, call: summedCall(`${name}(${point})`), evaluations }),
       });
     }
     programs.push({

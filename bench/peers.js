@@ -31,6 +31,18 @@ export function referencePeer(variant) {
   return { source: readFileSync(join(referenceFolder, file), 'utf8').replace(FOREIGN, ''), name };
 }
 
+/**
+ * The same reference code with its jitter #define turned into the uniform u_jitter, so the
+ * bench can tell what our functions pay for taking jitter at run time from what their code
+ * costs: the reference's own code under the same condition.
+ */
+export function referencePeerWithRuntimeJitter(variant) {
+  const { source, name } = referencePeer(variant);
+  const runtime = source.replace(/^#define jitter .*$/m, '#define jitter u_jitter');
+  if (runtime === source) throw new Error(`the reference code for ${variant} has no "#define jitter" line to replace`);
+  return { source: runtime, name };
+}
+
 const glslWorleyRoot = dirname(createRequire(import.meta.url).resolve('glsl-worley/package.json'));
 
 /** GLSL source of glsl-worley's counterpart of `variant`: vec2 worley(P, float jitter, bool manhattanDistance). */

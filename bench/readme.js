@@ -444,7 +444,9 @@ export function benchmarkSection() {
       'Each run writes `bench/results/<date>-<machine>.json`; these tables are generated from the latest of each machine in each mode. ' +
       'One sample a pixel is what a full-screen draw costs a user; where a function draws as fast as the constant shader, that mode measures the pixel write, so ' +
       '`npm run bench -- --evaluations 16` (the K-evaluation mode, `<date>-<machine>-k16.json`) sums 16 calls a pixel into an RGBA8 target and sets the four functions ' +
-      'beside the reference code (read from `../shared/peers/webgl-noise/` when that folder exists), `glsl-worley` (npm, MIT) and lygia, in one interleaved run. ' +
+      'beside the reference code (read from `../shared/peers/webgl-noise/` when that folder exists, as published and with its jitter `#define` made a uniform, ' +
+      'which tells what taking jitter at run time costs from what the code costs), `glsl-worley` (npm, MIT) and lygia, in one interleaved run; ' +
+      'every target missed says why. ' +
       'Absolute GPU figures mean something only on a real GPU; on a software renderer, read the ratios. ' +
       'On a shared machine, `--clock cpu` times by the process\'s CPU time instead of the wall clock (with `LP_NUM_THREADS=0`, llvmpipe shades on the calling thread); ' +
       '`npm run bench:instructions` counts the operations of each function in the shader Mesa compiles (bench page, Instruction counts). ' +

@@ -46,7 +46,7 @@ function table(section, headers) {
 
 /** The K-evaluation table: each of our functions against each peer's counterpart, and every row's pixel rate beside the constant's. */
 function evaluationTable(section) {
-  const peerNames = ['reference', 'lygia', 'glsl-worley', 'literal', 'plain'];
+  const peerNames = ['reference', 'reference, runtime jitter', 'lygia', 'glsl-worley', 'literal', 'plain'];
   const headers = ['GPU program', 'M evaluations/s', 'M pixels/s', 'spread', ...peerNames.map((peer) => `× ${peer}`)];
   const lines = [`| ${headers.join(' | ')} |`, `| ${headers.map((_, n) => (n ? '---:' : '---')).join(' | ')} |`];
   const rate = (value) => fixed(value, value < 100 ? 2 : 0);
@@ -83,7 +83,7 @@ export function markdownReport(results) {
     out.push(
       `GPU, K-evaluation mode: each fragment sums ${gpu.evaluations} evaluations (F1 + F2, at points far apart) into a ${gpu.size}×${gpu.size} RGBA8 target, cells ${1 / gpu.scale} px wide; ` +
         `median of ${gpu.repeats} interleaved repeats${gpu.clock === 'cpu' ? ', timed by the CPU time of the process (the software renderer shades on its threads), not the wall clock' : ''}; spread is the interquartile range over the median; M pixels/s is M evaluations/s over ${gpu.evaluations}, beside the constant shader's, which evaluates nothing; ` +
-        `× is the median over the rounds of our function's rate over the peer's counterpart's in the same round, ± the interquartile range of those ratios over their median; the same jitter on both sides (lygia's is 1, and it has 3×3 and 3×3×3 searches only); × literal is our function with runtime jitter over the same function with its default jitter written as a literal; × plain is a Cell, Edge or Grad function (every output summed) over cellular2D or cellular3D. ` +
+        `× is the median over the rounds of our function's rate over the peer's counterpart's in the same round, ± the interquartile range of those ratios over their median; the same jitter on both sides (lygia's is 1, and it has 3×3 and 3×3×3 searches only); × reference, runtime jitter is over the reference code with its jitter #define made the same uniform ours reads, which tells what taking jitter at run time costs from what the code costs; × literal is our function with runtime jitter over the same function with its default jitter written as a literal; × plain is a Cell, Edge or Grad function (every output summed) over cellular2D or cellular3D. ` +
         `The reference code (stegu/webgl-noise, jitter as its #define) was ${found ? `read from \`${folder}\`` : `not found at \`${folder}\`, so it has no rows`}; ` +
         'glsl-worley and lygia from node_modules.',
       '',
@@ -109,10 +109,10 @@ export function markdownReport(results) {
   }
   const targets = judgeTargets(results);
   if (targets.length) {
-    out.push('| target | ratio | noise | result |', '| --- | ---: | ---: | --- |');
+    out.push('| target | ratio | noise | result | cause, where missed |', '| --- | ---: | ---: | --- | --- |');
     for (const t of targets) {
       const result = t.result ?? (t.goal <= 1 && !t.differs ? 'met: no measurable difference' : t.met ? 'met' : 'missed');
-      out.push(`| ${t.name} | ${fixed(t.ratio, 2)}× | ±${fixed(t.noise * 100, 1)}% | ${result} |`);
+      out.push(`| ${t.name} | ${fixed(t.ratio, 2)}× | ±${fixed(t.noise * 100, 1)}% | ${result} | ${t.met ? '' : (t.cause ?? '')} |`);
     }
     out.push('');
   }

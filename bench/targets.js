@@ -35,17 +35,44 @@ function pairedVerdict(name, a, b, goal) {
   return { name, ratio, noise, goal, differs, met, result, a: a.id, b: b.id };
 }
 
+// Why a target is missed, where a run shows it: what was found by reading the compiled code
+// (npm run bench:instructions) and by timing variants (issue 14's notes).
+const CAUSES = {
+  literalOne: 'a literal jitter 1 folds the jitter multiplications away (Instruction counts); code that takes jitter at run time keeps them, and dropping them would change the float32 values (bench/hoisting-ulps.js)',
+  literal: 'the same operations as with the literal (Instruction counts): on llvmpipe a factor read from a uniform costs more than a constant one',
+  rings: 'the search beyond the block that makes it exact, and the scan for the nearest cells (Edge: the bisectors): llvmpipe runs every branch and loop body under a mask, so what a GPU skips is paid on every evaluation (npm run bench:exactness)',
+  // On a GPU the causes found on llvmpipe are not known to hold.
+  gpu: 'not analysed on this GPU (the causes found are llvmpipe\'s)',
+  cpu: 'the F1 and F2 updates are branches on the data that mispredict, and V8 compiles double min and max to branches too; an exact branch-free select cost more',
+};
+
+/** Why `ours` trails the reference code: whether it also trails the reference code given the same runtime jitter. */
+function referenceCause(gpu, variant) {
+  const runtime = gpu.rows.find((r) => r.id === `reference ${variant}, runtime jitter`);
+  if (!runtime) return null;
+  const { ratio, noise } = pairedVerdict('', row(gpu, variant), row(gpu, runtime.id), 1);
+  const against = `ours over the reference code with the same runtime jitter: ${ratio.toFixed(2)}× ±${(noise * 100).toFixed(1)}%`;
+  return ratio * (1 + noise) >= 1 ? `the reference's jitter is a literal: ${against}` : `slower than the reference's code itself (${against})`;
+}
+
+/** A cause found on llvmpipe, as it applies to the renderer of `gpu`'s run. */
+function causesOn(gpu) {
+  const software = /llvmpipe|swiftshader|softpipe/i.test(gpu.renderer.renderer);
+  return (cause) => (software ? cause : CAUSES.gpu);
+}
+
 /** The K-evaluation mode's targets: those of its rows that are there (the reference code's only where it was found). */
 function evaluationTargets(gpu) {
+  const onThis = causesOn(gpu);
   const has = (id) => gpu.rows.some((r) => r.id === id);
-  const judge = (name, a, b, goal) => (has(a) && has(b) ? [pairedVerdict(name, row(gpu, a), row(gpu, b), goal)] : []);
+  const judge = (name, a, b, goal, cause = null) => (has(a) && has(b) ? [{ ...pairedVerdict(name, row(gpu, a), row(gpu, b), goal), cause }] : []);
   return [
-    ...FUNCTIONS.flatMap((v) => judge(`${v} (runtime jitter) at least 1.00× the reference code`, v, `reference ${v}`, 1)),
-    ...FUNCTIONS.flatMap((v) => judge(`${v}: runtime jitter at least 0.99× a literal`, v, `${v} literal`, 0.99)),
+    ...FUNCTIONS.flatMap((v) => judge(`${v} (runtime jitter) at least 1.00× the reference code`, v, `reference ${v}`, 1, referenceCause(gpu, v))),
+    ...FUNCTIONS.flatMap((v) => judge(`${v}: runtime jitter at least 0.99× a literal`, v, `${v} literal`, 0.99, onThis(catalogue[v].defaultJitter === 1 ? CAUSES.literalOne : CAUSES.literal))),
     ...judge('cellular3D at least 1.05× lygia worley2(vec3)', 'cellular3D', 'lygia worley2 3D', 1.05),
     ...FEATURE_FUNCTIONS.flatMap((f) => {
       const plain = `cellular${catalogue[f].dimension}D`;
-      return judge(`${f} at least 0.6× ${plain}`, f, plain, 0.6);
+      return judge(`${f} at least 0.6× ${plain}`, f, plain, 0.6, onThis(CAUSES.rings));
     }),
   ];
 }
@@ -62,20 +89,22 @@ function cpuTargets(cpu) {
     const verdicts = pairs.map(([a, b]) => pairedVerdict(name, row(cpu, a), row(cpu, b), 2));
     const least = verdicts.reduce((worst, v) => (v.ratio < worst.ratio ? v : worst));
     const where = least.a.includes(', ') ? least.a.slice(least.a.indexOf(', ') + 2) : 'texel, direct';
-    return { ...least, name: `${name}, at every spacing and call shape (least: ${where})` };
+    return { ...least, name: `${name}, at every spacing and call shape (least: ${where})`, cause: CAUSES.cpu };
   });
 }
 
-/** [{ name, ratio, noise, goal, differs, met, result?, a, b }] for every target the results can judge. */
+/** [{ name, ratio, noise, goal, differs, met, result?, cause?, a, b }] for every target the results can judge. */
 export function judgeTargets({ gpu, cpu }) {
   const targets = [];
   if (gpu?.mode === 'evaluations') targets.push(...evaluationTargets(gpu));
   else if (gpu) {
+    const onThis = causesOn(gpu);
     for (const variant of FUNCTIONS) {
-      targets.push(verdict(`${variant}: runtime jitter within 3% of a literal`, row(gpu, `${variant} F2-F1`), row(gpu, `${variant} literal`), 0.97));
+      const cause = onThis(catalogue[variant].defaultJitter === 1 ? CAUSES.literalOne : CAUSES.literal);
+      targets.push({ ...verdict(`${variant}: runtime jitter within 3% of a literal`, row(gpu, `${variant} F2-F1`), row(gpu, `${variant} literal`), 0.97), cause });
     }
-    targets.push(verdict('cellular2D at least as fast as lygia worley2(vec2)', row(gpu, 'cellular2D F2-F1'), row(gpu, 'lygia worley2 2D'), 1));
-    targets.push(verdict('cellular3D at least as fast as lygia worley2(vec3)', row(gpu, 'cellular3D F2-F1'), row(gpu, 'lygia worley2 3D'), 1));
+    targets.push({ ...verdict('cellular2D at least as fast as lygia worley2(vec2)', row(gpu, 'cellular2D F2-F1'), row(gpu, 'lygia worley2 2D'), 1), cause: onThis(null) });
+    targets.push({ ...verdict('cellular3D at least as fast as lygia worley2(vec3)', row(gpu, 'cellular3D F2-F1'), row(gpu, 'lygia worley2 3D'), 1), cause: onThis(null) });
   }
   if (cpu) targets.push(...cpuTargets(cpu));
   return targets;

@@ -105,6 +105,10 @@ describe('bench harness, K-evaluation mode, tiny run', { timeout: 120_000 }, () 
     }
     // The reference code runs exactly when its folder is there.
     expect(programs.some((p) => p.id.startsWith('reference '))).toBe(referenceFound());
+    // Beside each as published, the same reference code with its jitter #define made the uniform.
+    const runtime = programs.filter((p) => p.id.endsWith(', runtime jitter'));
+    expect(runtime).toHaveLength(referenceFound() ? 4 : 0);
+    for (const { fragment } of runtime) expect(fragment).toMatch(/^#define jitter u_jitter$/m);
     expect(programs.filter((p) => p.id.startsWith('glsl-worley '))).toHaveLength(4);
   });
 
@@ -121,7 +125,7 @@ describe('bench harness, K-evaluation mode, tiny run', { timeout: 120_000 }, () 
   test('the report shows a row for every program, with ratios to each peer, and a verdict for every K-mode target', () => {
     const results = { date: new Date().toISOString(), machine: { name: 'test', cpu: 'test', cores: 1, note: '' }, node: process.versions.node, gpu };
     const report = markdownReport(results);
-    expect(report).toContain('| GPU program | M evaluations/s | M pixels/s | spread | × reference | × lygia | × glsl-worley | × literal | × plain |');
+    expect(report).toContain('| GPU program | M evaluations/s | M pixels/s | spread | × reference | × reference, runtime jitter | × lygia | × glsl-worley | × literal | × plain |');
     for (const row of gpu.rows) expect(report).toContain(`| ${row.label}`);
     const targets = judgeTargets(results);
     // Jitter against a literal (4), cellular3D against lygia (1), Cell, Edge and Grad against their plain function (6), and the reference code's 4 where it was found.
@@ -130,6 +134,9 @@ describe('bench harness, K-evaluation mode, tiny run', { timeout: 120_000 }, () 
       expect(report).toContain(`| ${t.name} |`);
       expect(t.result).toMatch(/^(met|missed|missed, by less than the spread)$/);
       expect(t.met).toBe(t.ratio >= t.goal);
+      // Every missed target says why, and a target of the reference code says so from this run's own rows.
+      if (!t.met) expect(t.cause).toMatch(/\w/);
+      if (!t.met && referenceFound() && / the reference code$/.test(t.name)) expect(t.cause).toMatch(/same runtime jitter: \d/);
     }
     expect(targets.some((t) => t.name.startsWith('one-sample'))).toBe(false);
   });
