@@ -27,14 +27,14 @@ export function instructionTables(results) {
       'before LLVM folds some (most `fneg` into a subtraction). A count marked "code" is of a shader that kept a loop, so the work is larger. ' +
       'This Mesa build prints no LLVM IR or assembly (`GALLIVM_DEBUG` is in debug builds only).',
     '',
-    '| function | ours, runtime jitter | ours, jitter as a literal | reference code | glsl-worley | lygia | ours, by operation |',
-    '| --- | ---: | ---: | ---: | ---: | ---: | --- |',
+    '| function | ours, runtime jitter | ours, jitter as a literal | reference code | reference code, runtime jitter | glsl-worley | lygia | ours, by operation |',
+    '| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |',
   ];
   for (const v of FUNCTIONS) {
     const ours = find(v);
     if (!ours) continue;
     const peer = (key) => shown(ours.peers?.[key] ? find(ours.peers[key]) : null);
-    lines.push(`| ${v} | ${shown(ours)} | ${shown(find(`${v} literal`))} | ${peer('reference')} | ${peer('glsl-worley')} | ${peer('lygia')} | ${breakdown(ours)} |`);
+    lines.push(`| ${v} | ${shown(ours)} | ${shown(find(`${v} literal`))} | ${peer('reference')} | ${peer('reference, runtime jitter')} | ${peer('glsl-worley')} | ${peer('lygia')} | ${breakdown(ours)} |`);
   }
   const features = results.rows.filter((r) => r.peers?.plain);
   if (features.length) {

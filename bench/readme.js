@@ -9,6 +9,7 @@ import { readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { floorNote, markdownReport } from './report.js';
+import { judgeTargets } from './targets.js';
 import { instructionSection } from './instruction-table.js';
 import { functionCostSection } from './function-cost-table.js';
 import { percent } from './accuracy.js';
@@ -521,7 +522,18 @@ function speedLine() {
     const note = floorNote(run.gpu, row(`${name} F2-F1`));
     return `\`${name}\` ${row(`${name} F2-F1`).median.toFixed(0)}${note === 'at the floor' ? ' (as fast as a constant shader: the harness bounds it)' : ''}`;
   });
-  return `**Speed.** On an ${run.machine.name} (${run.gpu.size}² float target, ANGLE), F2 − F1 in M samples/s: ${figures.join(', ')}.`;
+  return `**Speed.** On an ${run.machine.name} (${run.gpu.size}² float target, ANGLE), F2 − F1 in M samples/s: ${figures.join(', ')}.${referenceSentence()}`;
+}
+
+/** Against the reference code: the latest K-evaluation runs that timed it, one clause each, with a runtime jitter on our side. */
+function referenceSentence() {
+  const runs = latestResults().filter((results) => modeOf(results) !== 'one-sample' && results.gpu?.referenceCode?.found);
+  const clauses = runs.map(({ gpu }) => {
+    const targets = judgeTargets({ gpu }).filter((t) => t.name.endsWith(' the reference code'));
+    const ratios = targets.map((t) => `\`${t.a}\` ${t.ratio.toFixed(2)}×${t.met || !t.runtime ? '' : ` (${t.runtime.ratio.toFixed(2)}× over it given the same runtime jitter)`}`);
+    return `on ${gpu.renderer.renderer.match(/llvmpipe|NVIDIA [^(,)]*|SwiftShader/i)?.[0].trim() ?? gpu.renderer.renderer} (${gpu.evaluations} evaluations a pixel), ${ratios.join(', ')}`;
+  });
+  return clauses.length ? ` Over the reference code, with jitter at run time against its literal, in one interleaved run: ${clauses.join('; ')}.` : '';
 }
 
 /** The accuracy line: where the classic functions' F1 is proven exact, how often they miss above, and what the others guarantee. */

@@ -46,13 +46,19 @@ const CAUSES = {
   cpu: 'the F1 and F2 updates are branches on the data that mispredict, and V8 compiles double min and max to branches too; an exact branch-free select cost more',
 };
 
-/** Why `ours` trails the reference code: whether it also trails the reference code given the same runtime jitter. */
-function referenceCause(gpu, variant) {
-  const runtime = gpu.rows.find((r) => r.id === `reference ${variant}, runtime jitter`);
+/** Ours over the reference code given the same runtime jitter ({ ratio, noise }), where the run timed it. */
+function overRuntimeReference(gpu, variant) {
+  const id = `reference ${variant}, runtime jitter`;
+  if (!gpu.rows.some((r) => r.id === id)) return null;
+  const { ratio, noise } = pairedVerdict('', row(gpu, variant), row(gpu, id), 1);
+  return { ratio, noise };
+}
+
+/** Why `ours` trails the reference code: whether it also trails it given the same runtime jitter. */
+function referenceCause(runtime) {
   if (!runtime) return null;
-  const { ratio, noise } = pairedVerdict('', row(gpu, variant), row(gpu, runtime.id), 1);
-  const against = `ours over the reference code with the same runtime jitter: ${ratio.toFixed(2)}× ±${(noise * 100).toFixed(1)}%`;
-  return ratio * (1 + noise) >= 1 ? `the reference's jitter is a literal: ${against}` : `slower than the reference's code itself (${against})`;
+  const against = `ours over the reference code with the same runtime jitter: ${runtime.ratio.toFixed(2)}× ±${(runtime.noise * 100).toFixed(1)}%`;
+  return runtime.ratio * (1 + runtime.noise) >= 1 ? `the reference's jitter is a literal: ${against}` : `slower than the reference's code itself (${against})`;
 }
 
 /** A cause found on llvmpipe, as it applies to the renderer of `gpu`'s run. */
@@ -67,7 +73,10 @@ function evaluationTargets(gpu) {
   const has = (id) => gpu.rows.some((r) => r.id === id);
   const judge = (name, a, b, goal, cause = null) => (has(a) && has(b) ? [{ ...pairedVerdict(name, row(gpu, a), row(gpu, b), goal), cause }] : []);
   return [
-    ...FUNCTIONS.flatMap((v) => judge(`${v} (runtime jitter) at least 1.00× the reference code`, v, `reference ${v}`, 1, referenceCause(gpu, v))),
+    ...FUNCTIONS.flatMap((v) => {
+      const runtime = overRuntimeReference(gpu, v);
+      return judge(`${v} (runtime jitter) at least 1.00× the reference code`, v, `reference ${v}`, 1, referenceCause(runtime)).map((t) => ({ ...t, runtime }));
+    }),
     ...FUNCTIONS.flatMap((v) => judge(`${v}: runtime jitter at least 0.99× a literal`, v, `${v} literal`, 0.99, onThis(catalogue[v].defaultJitter === 1 ? CAUSES.literalOne : CAUSES.literal))),
     ...judge('cellular3D at least 1.05× lygia worley2(vec3)', 'cellular3D', 'lygia worley2 3D', 1.05),
     ...FEATURE_FUNCTIONS.flatMap((f) => {
@@ -93,7 +102,7 @@ function cpuTargets(cpu) {
   });
 }
 
-/** [{ name, ratio, noise, goal, differs, met, result?, cause?, a, b }] for every target the results can judge. */
+/** [{ name, ratio, noise, goal, differs, met, result?, cause?, runtime?, a, b }] for every target the results can judge (runtime: ours over the reference code with the same runtime jitter). */
 export function judgeTargets({ gpu, cpu }) {
   const targets = [];
   if (gpu?.mode === 'evaluations') targets.push(...evaluationTargets(gpu));
