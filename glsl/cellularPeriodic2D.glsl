@@ -35,14 +35,19 @@
 #define CELLULAR_PERIODIC_2D_GLSL
 
 // Compared distances from Pf to the feature points of the column of cells at x offset i
-// (lanes: the y offsets -1, 0, 1). hx is the column's seeded x hash, iy the wrapped y indices.
-vec3 cellularPeriodic2DColumn(vec2 Pf, vec3 iy, float hx, float i, float jitter) {
-  vec3 h = cellularPermute(hx + iy);
+// (lanes: the y offsets -1, 0, 1), whose hashes are h.
+vec3 cellularPeriodic2DColumnDistances(vec2 Pf, vec3 h, float i, float jitter) {
   vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
   vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
   return cellularMetric(dx, dy);
+}
+
+// The same from the column's seeded x hash hx and the wrapped y indices iy, for the searches
+// that visit one column at a time.
+vec3 cellularPeriodic2DColumn(vec2 Pf, vec3 iy, float hx, float i, float jitter) {
+  return cellularPeriodic2DColumnDistances(Pf, cellularPermute(hx + iy), i, jitter);
 }
 
 // The compared distance from Pf to the feature point of the cell at offset c: for the rare
@@ -61,9 +66,14 @@ vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
   vec3 ix = cellularWrap(Pi.x + vec3(-1.0, 0.0, 1.0), period.x);
   vec3 hx = cellularPermute(cellularPermute(ix) + cellularWrap(seed, 17.0));
   vec3 iy = cellularWrap(Pi.y + vec3(-1.0, 0.0, 1.0), period.y);
-  vec3 left = cellularPeriodic2DColumn(Pf, iy, hx.x, -1.0, jitter);
-  vec3 middle = cellularPeriodic2DColumn(Pf, iy, hx.y, 0.0, jitter);
-  vec3 right = cellularPeriodic2DColumn(Pf, iy, hx.z, 1.0, jitter);
+  // Every hash before any distance, as cellular2D: the chains side by side overlap
+  // (llvmpipe: 1.10x column by column; same values).
+  vec3 hLeft = cellularPermute(hx.x + iy);
+  vec3 hMiddle = cellularPermute(hx.y + iy);
+  vec3 hRight = cellularPermute(hx.z + iy);
+  vec3 left = cellularPeriodic2DColumnDistances(Pf, hLeft, -1.0, jitter);
+  vec3 middle = cellularPeriodic2DColumnDistances(Pf, hMiddle, 0.0, jitter);
+  vec3 right = cellularPeriodic2DColumnDistances(Pf, hRight, 1.0, jitter);
   vec3 lo = min(left, middle);
   vec3 hi = max(left, middle);
   cellularKeepTwo(lo, hi, right);

@@ -34,10 +34,8 @@
 #define CELLULAR_PERIODIC_3D_GLSL
 
 // Compared distances from Pc (P relative to its cube's centre) to the feature points of the
-// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's
-// hash, iz the wrapped z index of layer k.
-vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float j, float k, float jitter) {
-  vec3 h = cellularPermute(hxy + iz);
+// row of cubes at offsets (-1..1, j, k), whose hashes are h; the lanes are the x offsets.
+vec3 cellularPeriodic3DRowDistances(vec3 Pc, vec3 h, float j, float k, float jitter) {
   vec3 ox;
   vec3 oy;
   vec3 oz;
@@ -46,6 +44,12 @@ vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float j, float k, float 
   vec3 dy = Pc.y - j + jitter * oy;
   vec3 dz = Pc.z - k + jitter * oz;
   return cellularMetric(dx, dy, dz);
+}
+
+// The same from the row's hash hxy and iz, the wrapped z index of layer k, for the searches
+// that visit one row at a time.
+vec3 cellularPeriodic3DRow(vec3 Pc, vec3 hxy, float iz, float j, float k, float jitter) {
+  return cellularPeriodic3DRowDistances(Pc, cellularPermute(hxy + iz), j, k, jitter);
 }
 
 // The compared distance from Pc to the feature point of the cube at offset c: for the rare
@@ -68,17 +72,28 @@ vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
   vec3 hxyBelow = cellularPermute(hx + iy.x);
   vec3 hxyLevel = cellularPermute(hx + iy.y);
   vec3 hxyAbove = cellularPermute(hx + iy.z);
-  vec3 d0 = cellularPeriodic3DRow(Pc, hxyBelow, iz.x, -1.0, -1.0, jitter);
-  vec3 d1 = cellularPeriodic3DRow(Pc, hxyLevel, iz.x, 0.0, -1.0, jitter);
+  // Every hash before any distance, as cellular3D: the nine chains side by side overlap
+  // (llvmpipe: 1.12x row by row; same values).
+  vec3 hBelowBack = cellularPermute(hxyBelow + iz.x);
+  vec3 hLevelBack = cellularPermute(hxyLevel + iz.x);
+  vec3 hAboveBack = cellularPermute(hxyAbove + iz.x);
+  vec3 hBelow = cellularPermute(hxyBelow + iz.y);
+  vec3 hLevel = cellularPermute(hxyLevel + iz.y);
+  vec3 hAbove = cellularPermute(hxyAbove + iz.y);
+  vec3 hBelowFront = cellularPermute(hxyBelow + iz.z);
+  vec3 hLevelFront = cellularPermute(hxyLevel + iz.z);
+  vec3 hAboveFront = cellularPermute(hxyAbove + iz.z);
+  vec3 d0 = cellularPeriodic3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
+  vec3 d1 = cellularPeriodic3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
   vec3 lo = min(d0, d1);
   vec3 hi = max(d0, d1);
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.x, 1.0, -1.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.y, -1.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.y, 0.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.y, 1.0, 0.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.z, -1.0, 1.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.z, 0.0, 1.0, jitter));
-  cellularKeepTwo(lo, hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, 1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter));
+  cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter));
   vec2 compared = cellularLowestTwo(lo, hi);
   // Rare: a point of the shell two cubes away could be nearer than F1 (cellular-outside.glsl).
   bool ring = cellularMetricDistance(compared).x > cellularOutsideBlock(Pc, 0.0, jitter);

@@ -35,14 +35,19 @@
 #include "cellular-outside.wgsl"
 
 // Compared distances from Pf to the feature points of the column of cells at x offset i
-// (lanes: the y offsets -1, 0, 1). hx is the column's seeded x hash, iy the wrapped y indices.
-fn cellularPeriodic2DColumn(Pf: vec2f, iy: vec3f, hx: f32, i: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
-  let h = cellularPermutev3(hx + iy);
+// (lanes: the y offsets -1, 0, 1), whose hashes are h.
+fn cellularPeriodic2DColumnDistances(Pf: vec2f, h: vec3f, i: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
   let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
   let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
   let dx = Pf.x - (i + 0.5) + jitter * ox;
   let dy = Pf.y - vec3f(-0.5, 0.5, 1.5) + jitter * oy;
   return cellularMetric2D(dx, dy, metric, minkowski);
+}
+
+// The same from the column's seeded x hash hx and the wrapped y indices iy, for the searches
+// that visit one column at a time.
+fn cellularPeriodic2DColumn(Pf: vec2f, iy: vec3f, hx: f32, i: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
+  return cellularPeriodic2DColumnDistances(Pf, cellularPermutev3(hx + iy), i, jitter, metric, minkowski);
 }
 
 // The compared distance from Pf to the feature point of the cell at offset c: for the rare
@@ -61,9 +66,13 @@ fn cellularPeriodic2D(P: vec2f, period: vec2f, seed: f32, jitter: f32, metric: u
   let ix = cellularWrapv3(Pi.x + vec3f(-1.0, 0.0, 1.0), period.x);
   let hx = cellularPermutev3(cellularPermutev3(ix) + cellularWrap(seed, 17.0));
   let iy = cellularWrapv3(Pi.y + vec3f(-1.0, 0.0, 1.0), period.y);
-  let left = cellularPeriodic2DColumn(Pf, iy, hx.x, -1.0, jitter, metric, minkowski);
-  let middle = cellularPeriodic2DColumn(Pf, iy, hx.y, 0.0, jitter, metric, minkowski);
-  let right = cellularPeriodic2DColumn(Pf, iy, hx.z, 1.0, jitter, metric, minkowski);
+  // Every hash before any distance, as the GLSL twin (same values).
+  let hLeft = cellularPermutev3(hx.x + iy);
+  let hMiddle = cellularPermutev3(hx.y + iy);
+  let hRight = cellularPermutev3(hx.z + iy);
+  let left = cellularPeriodic2DColumnDistances(Pf, hLeft, -1.0, jitter, metric, minkowski);
+  let middle = cellularPeriodic2DColumnDistances(Pf, hMiddle, 0.0, jitter, metric, minkowski);
+  let right = cellularPeriodic2DColumnDistances(Pf, hRight, 1.0, jitter, metric, minkowski);
   var lo = min(left, middle);
   var hi = max(left, middle);
   cellularKeepTwo(&lo, &hi, right);

@@ -34,10 +34,8 @@
 #include "cellular-outside.wgsl"
 
 // Compared distances from Pc (P relative to its cube's centre) to the feature points of the
-// row of cubes at offsets (-1..1, j, k); the lanes are the x offsets. hxy is the row's
-// hash, iz the wrapped z index of layer k.
-fn cellularPeriodic3DRow(Pc: vec3f, hxy: vec3f, iz: f32, j: f32, k: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
-  let h = cellularPermutev3(hxy + iz);
+// row of cubes at offsets (-1..1, j, k), whose hashes are h; the lanes are the x offsets.
+fn cellularPeriodic3DRowDistances(Pc: vec3f, h: vec3f, j: f32, k: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
   let o = cellular3DOffsetsv3(h);
   let ox = o[0];
   let oy = o[1];
@@ -46,6 +44,12 @@ fn cellularPeriodic3DRow(Pc: vec3f, hxy: vec3f, iz: f32, j: f32, k: f32, jitter:
   let dy = Pc.y - j + jitter * oy;
   let dz = Pc.z - k + jitter * oz;
   return cellularMetric3D(dx, dy, dz, metric, minkowski);
+}
+
+// The same from the row's hash hxy and iz, the wrapped z index of layer k, for the searches
+// that visit one row at a time.
+fn cellularPeriodic3DRow(Pc: vec3f, hxy: vec3f, iz: f32, j: f32, k: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
+  return cellularPeriodic3DRowDistances(Pc, cellularPermutev3(hxy + iz), j, k, jitter, metric, minkowski);
 }
 
 // The compared distance from Pc to the feature point of the cube at offset c: for the rare
@@ -68,17 +72,27 @@ fn cellularPeriodic3D(P: vec3f, period: vec3f, seed: f32, jitter: f32, metric: u
   let hxyBelow = cellularPermutev3(hx + iy.x);
   let hxyLevel = cellularPermutev3(hx + iy.y);
   let hxyAbove = cellularPermutev3(hx + iy.z);
-  let d0 = cellularPeriodic3DRow(Pc, hxyBelow, iz.x, -1.0, -1.0, jitter, metric, minkowski);
-  let d1 = cellularPeriodic3DRow(Pc, hxyLevel, iz.x, 0.0, -1.0, jitter, metric, minkowski);
+  // Every hash before any distance, as the GLSL twin (same values).
+  let hBelowBack = cellularPermutev3(hxyBelow + iz.x);
+  let hLevelBack = cellularPermutev3(hxyLevel + iz.x);
+  let hAboveBack = cellularPermutev3(hxyAbove + iz.x);
+  let hBelow = cellularPermutev3(hxyBelow + iz.y);
+  let hLevel = cellularPermutev3(hxyLevel + iz.y);
+  let hAbove = cellularPermutev3(hxyAbove + iz.y);
+  let hBelowFront = cellularPermutev3(hxyBelow + iz.z);
+  let hLevelFront = cellularPermutev3(hxyLevel + iz.z);
+  let hAboveFront = cellularPermutev3(hxyAbove + iz.z);
+  let d0 = cellularPeriodic3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter, metric, minkowski);
+  let d1 = cellularPeriodic3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter, metric, minkowski);
   var lo = min(d0, d1);
   var hi = max(d0, d1);
-  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.x, 1.0, -1.0, jitter, metric, minkowski));
-  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.y, -1.0, 0.0, jitter, metric, minkowski));
-  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.y, 0.0, 0.0, jitter, metric, minkowski));
-  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.y, 1.0, 0.0, jitter, metric, minkowski));
-  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRow(Pc, hxyBelow, iz.z, -1.0, 1.0, jitter, metric, minkowski));
-  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRow(Pc, hxyLevel, iz.z, 0.0, 1.0, jitter, metric, minkowski));
-  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRow(Pc, hxyAbove, iz.z, 1.0, 1.0, jitter, metric, minkowski));
+  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter, metric, minkowski));
+  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter, metric, minkowski));
+  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter, metric, minkowski));
+  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRowDistances(Pc, hAbove, 1.0, 0.0, jitter, metric, minkowski));
+  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRowDistances(Pc, hBelowFront, -1.0, 1.0, jitter, metric, minkowski));
+  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRowDistances(Pc, hLevelFront, 0.0, 1.0, jitter, metric, minkowski));
+  cellularKeepTwo(&lo, &hi, cellularPeriodic3DRowDistances(Pc, hAboveFront, 1.0, 1.0, jitter, metric, minkowski));
   var compared = cellularLowestTwoPairv3(lo, hi);
   // Rare: a point of the shell two cubes away could be nearer than F1 (cellular-outside.wgsl).
   let ring = cellularMetricDistance(compared, metric).x > cellularOutsideBlock3D(Pc, 0.0, jitter);
