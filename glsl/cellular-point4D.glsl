@@ -2,6 +2,7 @@
 // and P minus the point, with cellular4D's operations, so a distance computed from these is
 // the one cellular4D's rows compute, bit for bit. Used for the ring of cells two away.
 #include "cellular-hash.glsl"
+#include "cellular-point3D.glsl"
 #ifndef CELLULAR_POINT_4D_GLSL
 #define CELLULAR_POINT_4D_GLSL
 
@@ -15,10 +16,7 @@ float cellular4DHash(vec4 Pi, vec4 c) {
 // as in cellular3D (h is read off in base 7, 7, 6: every hash a distinct point), and w from
 // the hash permuted once more, so that w is not tied to x, y or z.
 vec4 cellular4DOffset(float h) {
-  return vec4(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
-              cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0),
-              floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0),
-              fract(cellularPermute(h) * (1.0 / 7.0)) - (3.0 / 7.0));
+  return vec4(cellular3DOffset(h), fract(cellularPermute(h) * (1.0 / 7.0)) - (3.0 / 7.0));
 }
 
 // The squared distance from P to the feature point of the cell at offset c.

@@ -19,6 +19,7 @@
 // Precision: the hash repeats every 289 cells on each axis (289^4 cells), and fract(P)
 // keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
+#include "cellular-point3D.glsl"
 #include "cellular-sort.glsl"
 #include "cellular-outside.glsl"
 #include "cellular-point4D.glsl"
@@ -30,9 +31,10 @@
 // hash before w.
 vec3 cellular4DRow(vec4 Pc, vec3 hxyz, float Piw, float j, float k, float l, float jitter) {
   vec3 h = cellularPermute(hxyz + Piw + l);
-  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 ox;
+  vec3 oy;
+  vec3 oz;
+  cellular3DOffsets(h, ox, oy, oz);
   vec3 ow = fract(cellularPermute(h) * (1.0 / 7.0)) - (3.0 / 7.0);
   vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
   vec3 dy = Pc.y - j + jitter * oy;

@@ -28,6 +28,7 @@
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.glsl"
+#include "cellular-point3D.glsl"
 #include "cellular-sort.glsl"
 #include "cellular-metric.glsl"
 #include "cellular-wrap.glsl"
@@ -41,9 +42,10 @@
 // hash before w, iw the wrapped w index of offset l.
 vec3 cellularPeriodic4DRow(vec4 Pc, vec3 hxyz, float iw, float j, float k, float l, float jitter) {
   vec3 h = cellularPermute(hxyz + iw);
-  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 ox;
+  vec3 oy;
+  vec3 oz;
+  cellular3DOffsets(h, ox, oy, oz);
   vec3 ow = fract(cellularPermute(h) * (1.0 / 7.0)) - (3.0 / 7.0);
   vec3 dx = Pc.x - vec3(-1.0, 0.0, 1.0) + jitter * ox;
   vec3 dy = Pc.y - j + jitter * oy;

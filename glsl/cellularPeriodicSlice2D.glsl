@@ -22,6 +22,7 @@
 // ring's 16 points where F1 exceeds the bound.
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.glsl).
 #include "cellularPeriodic2DCell.glsl"
+#include "cellular-point3D.glsl"
 #ifndef CELLULAR_PERIODIC_SLICE_2D_GLSL
 #define CELLULAR_PERIODIC_SLICE_2D_GLSL
 #if CELLULAR_METRIC != CELLULAR_EUCLIDEAN
@@ -32,7 +33,7 @@
 float cellularPeriodicSlice2DPoint(vec2 Pi, vec2 Pf, vec2 c, vec2 period, float seed, float jitter) {
   float h = cellularPeriodic2DHash(Pi, c, period, seed);
   vec2 d = Pf - (c + 0.5) + jitter * cellular2DOffset(h);
-  float dz = jitter * (floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+  float dz = jitter * cellular3DOffset(h).z;
   return d.x * d.x + d.y * d.y + dz * dz;
 }
 

@@ -20,6 +20,7 @@
 // miss a point two cells away, rarely (README: how often).
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.glsl"
+#include "cellular-point3D.glsl"
 #include "cellular-sort.glsl"
 #ifndef CELLULAR_SLICE_2D_GLSL
 #define CELLULAR_SLICE_2D_GLSL
@@ -28,9 +29,10 @@
 // offset i (lanes: the y offsets -1, 0, 1). hx is the column's x hash.
 vec3 cellularSlice2DColumn(vec2 Pf, float Piy, float hx, float i, float jitter) {
   vec3 h = cellularPermute(hx + Piy + vec3(-1.0, 0.0, 1.0));
-  vec3 ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  vec3 oy = cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  vec3 oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  vec3 ox;
+  vec3 oy;
+  vec3 oz;
+  cellular3DOffsets(h, ox, oy, oz);
   vec3 dx = Pf.x - (i + 0.5) + jitter * ox;
   vec3 dy = Pf.y - vec3(-0.5, 0.5, 1.5) + jitter * oy;
   vec3 dz = jitter * oz;

@@ -2,6 +2,7 @@
 // offset and the squared distance from P, with cellular4D's operations, so the ring of cells
 // two away is measured as the rows measure the block. The twin of glsl/cellular-point4D.glsl.
 #include "cellular-hash.wgsl"
+#include "cellular-point3D.wgsl"
 
 // The hash cellular4D gives the cell at offset c from the cell Pi = mod289(floor(P)).
 fn cellular4DHash(Pi: vec4f, c: vec4f) -> f32 {
@@ -11,10 +12,7 @@ fn cellular4DHash(Pi: vec4f, c: vec4f) -> f32 {
 // The feature point's offset from its cell centre, before jitter, for the hash h: x, y, z
 // as in cellular3D, w from the hash permuted once more.
 fn cellular4DOffset(h: f32) -> vec4f {
-  return vec4f(fract(h * (1.0 / 7.0)) - (3.0 / 7.0),
-               cellularMod7(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0),
-               floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0),
-               fract(cellularPermute(h) * (1.0 / 7.0)) - (3.0 / 7.0));
+  return vec4f(cellular3DOffset(h), fract(cellularPermute(h) * (1.0 / 7.0)) - (3.0 / 7.0));
 }
 
 // The squared distance from P to the feature point of the cell at offset c.

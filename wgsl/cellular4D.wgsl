@@ -13,6 +13,7 @@
 // F2 can, rarely, miss a point two cells away.
 // Precision: the hash repeats every 289 cells on each axis, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.wgsl"
+#include "cellular-point3D.wgsl"
 #include "cellular-sort.wgsl"
 #include "cellular-outside.wgsl"
 #include "cellular-point4D.wgsl"
@@ -22,9 +23,10 @@
 // hash before w.
 fn cellular4DRow(Pc: vec4f, hxyz: vec3f, Piw: f32, j: f32, k: f32, l: f32, jitter: f32) -> vec3f {
   let h = cellularPermutev3(hxyz + Piw + l);
-  let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  let o = cellular3DOffsetsv3(h);
+  let ox = o[0];
+  let oy = o[1];
+  let oz = o[2];
   let ow = fract(cellularPermutev3(h) * (1.0 / 7.0)) - (3.0 / 7.0);
   let dx = Pc.x - vec3f(-1.0, 0.0, 1.0) + jitter * ox;
   let dy = Pc.y - j + jitter * oy;

@@ -26,6 +26,7 @@
 // Precision: the wrap is exact while |P| < 2^20 (cellular-wrap.wgsl); fract(P) keeps
 // fewer bits as |P| grows.
 #include "cellular-hash.wgsl"
+#include "cellular-point3D.wgsl"
 #include "cellular-sort.wgsl"
 #include "cellular-metric.wgsl"
 #include "cellular-wrap.wgsl"
@@ -37,9 +38,10 @@
 // hash before w, iw the wrapped w index of offset l.
 fn cellularPeriodic4DRow(Pc: vec4f, hxyz: vec3f, iw: f32, j: f32, k: f32, l: f32, jitter: f32, metric: u32, minkowski: f32) -> vec3f {
   let h = cellularPermutev3(hxyz + iw);
-  let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  let o = cellular3DOffsetsv3(h);
+  let ox = o[0];
+  let oy = o[1];
+  let oz = o[2];
   let ow = fract(cellularPermutev3(h) * (1.0 / 7.0)) - (3.0 / 7.0);
   let dx = Pc.x - vec3f(-1.0, 0.0, 1.0) + jitter * ox;
   let dy = Pc.y - j + jitter * oy;

@@ -14,12 +14,13 @@
 // the period. F1 is proven exact at every jitter (the GLSL's argument); F2 can miss a point two
 // cells away.
 #include "cellularPeriodic2DCell.wgsl"
+#include "cellular-point3D.wgsl"
 
 // The squared distance from (Pf, 0) to the lifted feature point of the cell at offset c.
 fn cellularPeriodicSlice2DPoint(Pi: vec2f, Pf: vec2f, c: vec2f, period: vec2f, seed: f32, jitter: f32) -> f32 {
   let h = cellularPeriodic2DHash(Pi, c, period, seed);
   let d = Pf - (c + 0.5) + jitter * cellular2DOffset(h);
-  let dz = jitter * (floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0));
+  let dz = jitter * cellular3DOffset(h).z;
   return d.x * d.x + d.y * d.y + dz * dz;
 }
 

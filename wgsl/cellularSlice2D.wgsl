@@ -20,15 +20,17 @@
 // miss a point two cells away, rarely (README: how often).
 // Precision: the hash repeats every 289 cells, and fract(P) keeps fewer bits as |P| grows.
 #include "cellular-hash.wgsl"
+#include "cellular-point3D.wgsl"
 #include "cellular-sort.wgsl"
 
 // Squared 3D distances from (Pf, 0) to the feature points of the column of cells at x
 // offset i (lanes: the y offsets -1, 0, 1). hx is the column's x hash.
 fn cellularSlice2DColumn(Pf: vec2f, Piy: f32, hx: f32, i: f32, jitter: f32) -> vec3f {
   let h = cellularPermutev3(hx + Piy + vec3f(-1.0, 0.0, 1.0));
-  let ox = fract(h * (1.0 / 7.0)) - (3.0 / 7.0);
-  let oy = cellularMod7v3(floor(h * (1.0 / 7.0))) * (1.0 / 7.0) - (3.0 / 7.0);
-  let oz = floor(h * (1.0 / 49.0)) * (1.0 / 6.0) - (5.0 / 12.0);
+  let o = cellular3DOffsetsv3(h);
+  let ox = o[0];
+  let oy = o[1];
+  let oz = o[2];
   let dx = Pf.x - (i + 0.5) + jitter * ox;
   let dy = Pf.y - vec3f(-0.5, 0.5, 1.5) + jitter * oy;
   let dz = jitter * oz;
