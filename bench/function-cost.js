@@ -69,7 +69,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const rows = pairs.map(({ label, ratios }) => ({ label, ratio: median(ratios), spread: spread(ratios) * median(ratios) }));
   for (const { label, ratio, spread: plusMinus } of rows) console.log(`${label.padEnd(48)} ${ratio.toFixed(3)} ±${plusMinus.toFixed(3)}`);
   target.dispose();
-  const kind = /llvmpipe/i.test(info) ? 'llvmpipe' : /swiftshader/i.test(info) ? 'swiftshader' : (info.match(/NVIDIA [^(,)]*/)?.[0].trim().replace(/\W+/g, '-') ?? 'gpu');
+  const kind = /llvmpipe/i.test(info) ? 'llvmpipe' : /swiftshader/i.test(info) ? 'swiftshader' : (info.match(/(?:NVIDIA )?(NVIDIA [^(,)]*)/)?.[1].trim().replace(/\W+/g, '-') ?? 'gpu');
   const path = join(dirname(fileURLToPath(import.meta.url)), 'results', `function-cost-${kind}.json`);
   writeFileSync(path, JSON.stringify({ date: new Date().toISOString().slice(0, 10), renderer: info, size, evaluations: EVALUATIONS, rounds, rows }, null, 2) + '\n');
   console.log(`wrote ${path}`);

@@ -528,12 +528,14 @@ function speedLine() {
 /** Against the reference code: the latest K-evaluation runs that timed it, one clause each, with a runtime jitter on our side. */
 function referenceSentence() {
   const runs = latestResults().filter((results) => modeOf(results) !== 'one-sample' && results.gpu?.referenceCode?.found);
-  const clauses = runs.map(({ gpu }) => {
+  const clauses = runs.map(({ gpu, machine }) => {
     const targets = judgeTargets({ gpu }).filter((t) => t.name.endsWith(' the reference code'));
     const ratios = targets.map((t) => `\`${t.a}\` ${t.ratio.toFixed(2)}×${t.met || !t.runtime ? '' : ` (${t.runtime.ratio.toFixed(2)}× over it given the same runtime jitter)`}`);
-    return `on ${gpu.renderer.renderer.match(/llvmpipe|NVIDIA [^(,)]*|SwiftShader/i)?.[0].trim() ?? gpu.renderer.renderer} (${gpu.evaluations} evaluations a pixel), ${ratios.join(', ')}`;
+    const renderer = gpu.renderer.renderer;
+    const where = /llvmpipe/i.test(renderer) ? 'llvmpipe' : /swiftshader/i.test(renderer) ? 'SwiftShader' : `an ${machine.name}`;
+    return `on ${where} (${gpu.evaluations} evaluations a pixel), ${ratios.join(', ')}`;
   });
-  return clauses.length ? ` Over the reference code, with jitter at run time against its literal, in one interleaved run: ${clauses.join('; ')}.` : '';
+  return clauses.length ? ` Over the reference code, with jitter at run time against its literal, each machine in one interleaved run: ${clauses.join('; ')}.` : '';
 }
 
 /** The accuracy line: where the classic functions' F1 is proven exact, how often they miss above, and what the others guarantee. */
