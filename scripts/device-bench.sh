@@ -3,7 +3,8 @@
 # (the lent device machine): run from the repository root with $OUT set to a folder to fill.
 # It needs, beside the working tree (all ignored by git, carried to the machine):
 #   .device/node.xz          an xz-compressed Node 20 binary
-#   .device/modules.tar.xz   node_modules built here: gl (headless-gl), lygia, glsl-worley,
+#   .device/modules.tar.xz   node_modules built here: gl (headless-gl, its src/javascript
+#                            included: gl/index.js requires it), lygia, glsl-worley,
 #                            fastnoise-lite, webgpu (Dawn for Node) and their dependencies
 #   .device/peers/webgl-noise  the reference GLSL, for the K mode's reference rows (optional)
 #   .gl/*.deb                Debian's libglvnd and libvulkan1 packages, unpacked, not installed
