@@ -26,19 +26,29 @@ export function callSource(name) {
   return `float cellularBenchSum(${returns} r) {\n  return ${results[returns].floats.map((f) => glslFloat(returns, f)).join(' + ')};\n}\n`;
 }
 
+// The uniforms' per-pixel copies that the K form's calls read (fragmentOf says why).
+const PIXEL_COPIES = { u_jitter: 'pixelJitter', u_z: 'pixelZ' };
+const readPixelCopies = (text) => text.replace(/\bu_(jitter|z)\b/g, (name) => PIXEL_COPIES[name]);
+
 /**
  * A fragment shader that sums `evaluations` values of `call` (a float expression of the vec2
  * P, u_jitter and u_z) per pixel, each at a point far from the others; with no call, the
  * constant shader, which evaluates nothing and measures the harness.
  */
 export function fragmentOf({ source = '', call = null, evaluations, defines = [] }) {
-  // One evaluation is one call with no loop around it: the code npm run bench:instructions counts.
-  const body = !call
-    ? '  sum = gl_FragCoord.x * 1e-3;\n'
-    : evaluations === 1
-      ? `  vec2 P = gl_FragCoord.xy * (1.0 / 32.0);\n  sum += ${call};\n`
-      : `  for (int k = 0; k < ${evaluations}; k++) {\n    vec2 P = gl_FragCoord.xy * (1.0 / 32.0) + vec2(float(k) * 37.31, float(k) * 23.17);\n    sum += ${call};\n  }\n`;
   const head = defines.map((line) => `${line}\n`).join('');
   // The uniforms come first, so a source may define helpers that read them.
-  return `${HEADER}${head}uniform float u_jitter;\nuniform float u_z;\n${source}\nout vec4 color;\nvoid main() {\n  float sum = 0.0;\n${body}  color = vec4(fract(sum), 0.0, 0.0, 1.0);\n}\n`;
+  const uniforms = 'uniform float u_jitter;\nuniform float u_z;\n';
+  const frame = (declarations, text, body) =>
+    `${HEADER}${head}${declarations}${text}\nout vec4 color;\nvoid main() {\n  float sum = 0.0;\n${body}  color = vec4(fract(sum), 0.0, 0.0, 1.0);\n}\n`;
+  if (!call) return frame(uniforms, source, '  sum = gl_FragCoord.x * 1e-3;\n');
+  // One evaluation is one call with no loop around it: the code npm run bench:instructions counts.
+  if (evaluations === 1) return frame(uniforms, source, `  vec2 P = gl_FragCoord.xy * (1.0 / 32.0);\n  sum += ${call};\n`);
+  // Inside a loop, llvmpipe loads a uniform again on every pass, and so gl_FragCoord, which
+  // ANGLE computes from a uniform of its own; a one-call shader does that once. So the pixel
+  // is read before the loop, and the loop reads copies of the uniforms made once per pixel,
+  // behind a test (x < 0.0, never true) that the compiler cannot fold back into the uniform.
+  const copies = Object.entries(PIXEL_COPIES).map(([uniform, copy]) => `  ${copy} = gl_FragCoord.x < 0.0 ? 0.0 : ${uniform};\n`).join('');
+  const loop = `  vec2 pixel = gl_FragCoord.xy * (1.0 / 32.0);\n  for (int k = 0; k < ${evaluations}; k++) {\n    vec2 P = pixel + vec2(float(k) * 37.31, float(k) * 23.17);\n    sum += ${readPixelCopies(call)};\n  }\n`;
+  return frame(`${uniforms}float ${Object.values(PIXEL_COPIES).join(', ')};\n`, readPixelCopies(source), copies + loop);
 }

@@ -39,12 +39,13 @@ export function withoutRings(source) {
   return out;
 }
 
-/** The cases: every function with rings at its default jitter, the 2x2 Exact ones also at 1, the configurable ones under each ring-taking metric. */
+/** The cases: every function with rings at its default jitter, the 2x2 Exact ones also at 1, the configurable ones under each ring-taking metric they take. */
 export function cases() {
   const list = [];
-  for (const [name, { block, defaultJitter, role }] of Object.entries(catalogue)) {
+  for (const [name, { block, defaultJitter, role, euclideanOnly }] of Object.entries(catalogue)) {
     if (block.rings === 0) continue;
-    const metrics = role === 'configurable' ? ['euclidean', 'manhattan'] : [null];
+    // A Euclidean-only function refuses another metric at compile time (#error).
+    const metrics = role !== 'configurable' ? [null] : euclideanOnly ? ['euclidean'] : ['euclidean', 'manhattan'];
     for (const metric of metrics) {
       for (const jitter of block.provenFrom > 0 ? [defaultJitter, 1] : [defaultJitter]) list.push({ name, metric, jitter });
     }

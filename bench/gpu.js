@@ -140,5 +140,6 @@ export function benchGPU(gl, { size, repeats, seconds, format = 'rgba32f', evalu
   }
   const rows = entries.map(({ id, label, reference, peers, draws, samples }) => ({ id, label, reference, peers, draws, samples, ...summarise(samples) }));
   const run = { mode: perPixel ? 'evaluations' : 'one-sample', size, format, repeats, clock, scale: SCALE, renderer: rendererInfo(gl), rows };
-  return perPixel ? { ...run, evaluations, referenceCode: { folder: REFERENCE_FOLDER, found: referenceFound() } } : run;
+  // readsOnce: the K form reads the pixel and the uniforms before its loop (bench/evaluations.js); runs without it read them in the loop.
+  return perPixel ? { ...run, evaluations, readsOnce: true, referenceCode: { folder: REFERENCE_FOLDER, found: referenceFound() } } : run;
 }

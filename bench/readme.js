@@ -444,7 +444,8 @@ export function benchmarkSection() {
       '(read from the `lygia` package at bench time; Prosperity or Patron License) and fastnoise-lite. ' +
       'Each run writes `bench/results/<date>-<machine>.json`; these tables are generated from the latest of each machine in each mode. ' +
       'One sample a pixel is what a full-screen draw costs a user; where a function draws as fast as the constant shader, that mode measures the pixel write, so ' +
-      '`npm run bench -- --evaluations 16` (the K-evaluation mode, `<date>-<machine>-k16.json`) sums 16 calls a pixel into an RGBA8 target and sets the four functions ' +
+      '`npm run bench -- --evaluations 16` (the K-evaluation mode, `<date>-<machine>-k16.json`) sums 16 calls a pixel into an RGBA8 target, reading the pixel and the uniforms once, before its loop ' +
+      '(inside a loop llvmpipe loads a uniform again on every pass, which a one-call shader does once, and which would charge every program that reads one and none whose jitter is a literal), and sets the four functions ' +
       'beside the reference code (read from `../shared/peers/webgl-noise/` when that folder exists, as published and with its jitter `#define` made a uniform, ' +
       'which tells what taking jitter at run time costs from what the code costs), `glsl-worley` (npm, MIT) and lygia, in one interleaved run; ' +
       'every target missed says why. ' +

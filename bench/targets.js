@@ -54,11 +54,15 @@ function overRuntimeReference(gpu, variant) {
   return { ratio, noise };
 }
 
-/** Why `ours` trails the reference code: whether it also trails it given the same runtime jitter. */
-function referenceCause(runtime) {
+/** Why `ours` trails the reference code: whether it trails the reference's own code under the same runtime jitter, or our own literal. */
+function referenceCause(runtime, literal) {
   if (!runtime) return null;
   const against = `ours over the reference code with the same runtime jitter: ${runtime.ratio.toFixed(2)}× ±${(runtime.noise * 100).toFixed(1)}%`;
-  return runtime.ratio * (1 + runtime.noise) >= 1 ? `the reference's jitter is a literal: ${against}` : `slower than the reference's code itself (${against})`;
+  if (runtime.ratio * (1 + runtime.noise) < 1) return `slower than the reference's code itself (${against})`;
+  if (literal && literal.ratio * (1 + literal.noise) < 0.99) return `the reference's jitter is a literal: ${against}`;
+  // Neither the reference's code nor the literal accounts for it: what is left is the run's noise.
+  const literalPart = literal ? ` nor than a literal jitter (${literal.ratio.toFixed(2)}× ±${(literal.noise * 100).toFixed(1)}%)` : '';
+  return `not slower than the reference's code (${against})${literalPart}: the two run level, within the run's spread`;
 }
 
 /** A cause found on llvmpipe, as it applies to the renderer of `gpu`'s run. */
@@ -75,7 +79,8 @@ function evaluationTargets(gpu) {
   return [
     ...FUNCTIONS.flatMap((v) => {
       const runtime = overRuntimeReference(gpu, v);
-      return judge(`${v} (runtime jitter) at least 1.00× the reference code`, v, `reference ${v}`, 1, referenceCause(runtime)).map((t) => ({ ...t, runtime }));
+      const literal = has(`${v} literal`) ? pairedVerdict('', row(gpu, v), row(gpu, `${v} literal`), 1) : null;
+      return judge(`${v} (runtime jitter) at least 1.00× the reference code`, v, `reference ${v}`, 1, referenceCause(runtime, literal)).map((t) => ({ ...t, runtime }));
     }),
     ...FUNCTIONS.flatMap((v) => judge(`${v}: runtime jitter at least 0.99× a literal`, v, `${v} literal`, 0.99, onThis(catalogue[v].defaultJitter === 1 ? CAUSES.literalOne : CAUSES.literal))),
     ...judge('cellular3D at least 1.05× lygia worley2(vec3)', 'cellular3D', 'lygia worley2 3D', 1.05),

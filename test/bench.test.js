@@ -108,8 +108,21 @@ describe('bench harness, K-evaluation mode, tiny run', { timeout: 120_000 }, () 
     // Beside each as published, the same reference code with its jitter #define made the uniform.
     const runtime = programs.filter((p) => p.id.endsWith(', runtime jitter'));
     expect(runtime).toHaveLength(referenceFound() ? 4 : 0);
-    for (const { fragment } of runtime) expect(fragment).toMatch(/^#define jitter u_jitter$/m);
+    // Its jitter is the uniform, read through the once-a-pixel copy as ours is.
+    for (const { fragment } of runtime) expect(fragment).toMatch(/^#define jitter pixelJitter$/m);
     expect(programs.filter((p) => p.id.startsWith('glsl-worley '))).toHaveLength(4);
+  });
+
+  test('the loop reads no uniform and not gl_FragCoord: each is read once a pixel, before it', () => {
+    for (const { id, fragment } of evaluationPrograms(LEAST_EVALUATIONS)) {
+      if (id === 'constant') continue;
+      const [before, loop] = fragment.split(/\n  for \(int k = 0;/);
+      expect(loop, id).toBeDefined();
+      expect(loop).not.toMatch(/\bu_jitter\b|\bu_z\b|gl_FragCoord/);
+      // Nor do the functions it calls (the sources above main).
+      expect(before.slice(0, before.indexOf('void main()'))).not.toMatch(/\bu_jitter\b(?!;)|\bu_z\b(?!;)/);
+      expect(before).toMatch(/pixelJitter = gl_FragCoord\.x < 0\.0 \? 0\.0 : u_jitter;/);
+    }
   });
 
   test('the results record the mode, K and whether the reference code was found, and every row was timed', () => {
