@@ -24,7 +24,8 @@ export function instructionTables(results) {
     `Operations per evaluation (\`npm run bench:instructions\`, ${results.date.slice(0, 10)}, ${results.renderer.renderer}): ` +
       'the scalar ALU operations of the NIR that Mesa hands to llvmpipe (`MESA_GLSL=dump`; ANGLE\'s translation and Mesa\'s optimisation done, ' +
       'before LLVM), for one call of each function, the point and the output subtracted. Each is one SIMD instruction over 8 pixels on llvmpipe, ' +
-      'before LLVM folds some (most `fneg` into a subtraction). A count marked "code" is of a shader that kept a loop, so the work is larger. ' +
+      'before LLVM folds some (most `fneg` into a subtraction) and expands others: a float `fmin` or `fmax` becomes the x86 min or max, a NaN test and a select (Mesa\'s gallivm, so that a NaN yields the other operand), ' +
+      'which is why the sorts take the integer min and max of the distances\' bits (`imin`, `imax`; glsl/cellular-nearer.glsl). A count marked "code" is of a shader that kept a loop, so the work is larger. ' +
       'This Mesa build prints no LLVM IR or assembly (`GALLIVM_DEBUG` is in debug builds only).',
     '',
     '| function | ours, runtime jitter | ours, jitter as a literal | reference code | reference code, runtime jitter | glsl-worley | lygia | ours, by operation |',

@@ -534,7 +534,9 @@ function referenceSentence() {
     const ratios = targets.map((t) => `\`${t.a}\` ${t.ratio.toFixed(2)}×${t.met || !t.runtime ? '' : ` (${t.runtime.ratio.toFixed(2)}× over it given the same runtime jitter)`}`);
     const renderer = gpu.renderer.renderer;
     const where = /llvmpipe/i.test(renderer) ? 'llvmpipe' : /swiftshader/i.test(renderer) ? 'SwiftShader' : `an ${machine.name}`;
-    return `on ${where} (${gpu.evaluations} evaluations a pixel), ${ratios.join(', ')}`;
+    // A run without readsOnce predates the harness that reads the uniforms once a pixel, and so the code since.
+    const age = gpu.readsOnce ? '' : '; an earlier run, of earlier code, whose loop read the uniforms on every evaluation';
+    return `on ${where} (${gpu.evaluations} evaluations a pixel${age}), ${ratios.join(', ')}`;
   });
   return clauses.length ? ` Over the reference code, with jitter at run time against its literal, each machine in one interleaved run: ${clauses.join('; ')}.` : '';
 }

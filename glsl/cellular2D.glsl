@@ -80,8 +80,8 @@ void cellular2DBlock(vec2 P, float jitter, out vec3 left, out vec3 middle, out v
 
 // The smallest and second-smallest of the block's squared distances.
 vec2 cellular2DLowestTwo(vec3 left, vec3 middle, vec3 right) {
-  vec3 lo = min(left, middle);
-  vec3 hi = max(left, middle);
+  vec3 lo = cellularNearer(left, middle);
+  vec3 hi = cellularFarther(left, middle);
   cellularKeepTwo(lo, hi, right);
   return cellularLowestTwo(lo, hi);
 }

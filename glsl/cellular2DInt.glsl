@@ -43,8 +43,8 @@ vec2 cellular2DInt(ivec2 cell, vec2 f, float jitter, int seed) {
   vec3 left = cellular2DIntColumn(cell, f, -1, jitter, s);
   vec3 middle = cellular2DIntColumn(cell, f, 0, jitter, s);
   vec3 right = cellular2DIntColumn(cell, f, 1, jitter, s);
-  vec3 lo = min(left, middle);
-  vec3 hi = max(left, middle);
+  vec3 lo = cellularNearer(left, middle);
+  vec3 hi = cellularFarther(left, middle);
   cellularKeepTwo(lo, hi, right);
   vec2 F = cellularLowestTwo(lo, hi);
   // Rare: a point of the ring two cells away could be nearer than F1.

@@ -45,7 +45,7 @@ vec2 cellular2x2x2(vec3 P, float jitter) {
   cellular2x2x2Deltas(Pf, oxFar, oyFar, ozFar, 1.0, jitter, dxFar, dyFar, dzFar);
   vec4 near = dxNear * dxNear + dyNear * dyNear + dzNear * dzNear;
   vec4 far = dxFar * dxFar + dyFar * dyFar + dzFar * dzFar;
-  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+  return sqrt(cellularLowestTwo(cellularNearer(near, far), cellularFarther(near, far)));
 }
 
 vec2 cellular2x2x2(vec3 P) { return cellular2x2x2(P, 0.8); }

@@ -50,7 +50,7 @@ vec2 cellular2x2x2Exact(vec3 P, float jitter) {
   vec4 hxy = cellularPermute(cellularPermute(Pi.x + i) + Pi.y + j);
   vec4 near = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z, jitter);
   vec4 far = cellular2x2x2ExactLayer(Pc, hxy, i, j, Pi.z, first.z + 1.0, jitter);
-  vec2 F = cellularLowestTwo(min(near, far), max(near, far));
+  vec2 F = cellularLowestTwo(cellularNearer(near, far), cellularFarther(near, far));
   // Above 42/107, where a point of the shell around the block could be nearer than F1, search it.
   bool ring = jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter);
   for (int n = 0; n < CELLULAR_RING(64, ring); n++) {

@@ -46,7 +46,7 @@ vec2 cellular2x2x2ExactInt(ivec3 cell, vec3 f, float jitter, int seed) {
   ivec4 j = first.y + ivec4(0, 0, 1, 1);
   vec4 near = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z, jitter, s);
   vec4 far = cellular2x2x2ExactIntLayer(cell, Pc, i, j, first.z + 1, jitter, s);
-  vec2 F = cellularLowestTwo(min(near, far), max(near, far));
+  vec2 F = cellularLowestTwo(cellularNearer(near, far), cellularFarther(near, far));
   // Above 42/107, where a point of the shell around the block could be nearer than F1, search it.
   bool ring = jitter > 42.0 / 107.0 && sqrt(F.x) > cellularOutsideQuadrant(Pc, 0.0, jitter);
   for (int n = 0; n < CELLULAR_RING(64, ring); n++) {

@@ -38,7 +38,7 @@ vec2 cellular2x2x2Int(ivec3 cell, vec3 f, float jitter, int seed) {
   uint s = cellularPcgSeed(seed);
   vec4 near = cellular2x2x2IntLayer(cell, f, 0, jitter, s);
   vec4 far = cellular2x2x2IntLayer(cell, f, 1, jitter, s);
-  return sqrt(cellularLowestTwo(min(near, far), max(near, far)));
+  return sqrt(cellularLowestTwo(cellularNearer(near, far), cellularFarther(near, far)));
 }
 
 vec2 cellular2x2x2Int(ivec3 cell, vec3 f, float jitter) { return cellular2x2x2Int(cell, f, jitter, 0); }

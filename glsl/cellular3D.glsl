@@ -127,8 +127,8 @@ void cellular3DBlock(vec3 P, float jitter, out vec3 rows[9]) {
 
 // The smallest and second-smallest of the block's squared distances.
 vec2 cellular3DLowestTwo(vec3 rows[9]) {
-  vec3 lo = min(rows[0], rows[1]);
-  vec3 hi = max(rows[0], rows[1]);
+  vec3 lo = cellularNearer(rows[0], rows[1]);
+  vec3 hi = cellularFarther(rows[0], rows[1]);
   cellularKeepTwo(lo, hi, rows[2]);
   cellularKeepTwo(lo, hi, rows[3]);
   cellularKeepTwo(lo, hi, rows[4]);

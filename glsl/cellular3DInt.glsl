@@ -43,8 +43,8 @@ vec2 cellular3DInt(ivec3 cell, vec3 f, float jitter, int seed) {
   vec3 Pc = f - 0.5;
   vec3 d0 = cellular3DIntRow(cell, Pc, -1, -1, jitter, s);
   vec3 d1 = cellular3DIntRow(cell, Pc, 0, -1, jitter, s);
-  vec3 lo = min(d0, d1);
-  vec3 hi = max(d0, d1);
+  vec3 lo = cellularNearer(d0, d1);
+  vec3 hi = cellularFarther(d0, d1);
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 1, -1, jitter, s));
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, -1, 0, jitter, s));
   cellularKeepTwo(lo, hi, cellular3DIntRow(cell, Pc, 0, 0, jitter, s));

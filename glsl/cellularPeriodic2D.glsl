@@ -74,8 +74,8 @@ vec2 cellularPeriodic2D(vec2 P, vec2 period, float seed, float jitter) {
   vec3 left = cellularPeriodic2DColumnDistances(Pf, hLeft, -1.0, jitter);
   vec3 middle = cellularPeriodic2DColumnDistances(Pf, hMiddle, 0.0, jitter);
   vec3 right = cellularPeriodic2DColumnDistances(Pf, hRight, 1.0, jitter);
-  vec3 lo = min(left, middle);
-  vec3 hi = max(left, middle);
+  vec3 lo = cellularNearer(left, middle);
+  vec3 hi = cellularFarther(left, middle);
   cellularKeepTwo(lo, hi, right);
   vec2 compared = cellularLowestTwo(lo, hi);
   // Rare: a point of the ring two cells away could be nearer than F1 (cellular-outside.glsl).

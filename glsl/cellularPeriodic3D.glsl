@@ -85,8 +85,8 @@ vec2 cellularPeriodic3D(vec3 P, vec3 period, float seed, float jitter) {
   vec3 hAboveFront = cellularPermute(hxyAbove + iz.z);
   vec3 d0 = cellularPeriodic3DRowDistances(Pc, hBelowBack, -1.0, -1.0, jitter);
   vec3 d1 = cellularPeriodic3DRowDistances(Pc, hLevelBack, 0.0, -1.0, jitter);
-  vec3 lo = min(d0, d1);
-  vec3 hi = max(d0, d1);
+  vec3 lo = cellularNearer(d0, d1);
+  vec3 hi = cellularFarther(d0, d1);
   cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hAboveBack, 1.0, -1.0, jitter));
   cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hBelow, -1.0, 0.0, jitter));
   cellularKeepTwo(lo, hi, cellularPeriodic3DRowDistances(Pc, hLevel, 0.0, 0.0, jitter));

@@ -46,8 +46,8 @@ vec2 cellularSlice2D(vec2 P, float jitter) {
   vec3 left = cellularSlice2DColumn(Pf, Pi.y, hx.x, -1.0, jitter);
   vec3 middle = cellularSlice2DColumn(Pf, Pi.y, hx.y, 0.0, jitter);
   vec3 right = cellularSlice2DColumn(Pf, Pi.y, hx.z, 1.0, jitter);
-  vec3 lo = min(left, middle);
-  vec3 hi = max(left, middle);
+  vec3 lo = cellularNearer(left, middle);
+  vec3 hi = cellularFarther(left, middle);
   cellularKeepTwo(lo, hi, right);
   return sqrt(cellularLowestTwo(lo, hi));
 }
