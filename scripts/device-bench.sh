@@ -9,6 +9,7 @@
 #   .device/peers/webgl-noise  the reference GLSL, for the K mode's reference rows (optional)
 #   .gl/*.deb                Debian's libglvnd and libvulkan1 packages, unpacked, not installed
 # headless-gl's ANGLE finds the Vulkan loader only beside its own binary, hence the copy.
+# Usage: bash scripts/device-bench.sh [k16]
 exec > >(tee "$OUT/log.txt") 2>&1
 set -x
 mkdir -p /tmp/debs && for d in .gl/*.deb; do dpkg -x "$d" /tmp/debs; done
@@ -27,6 +28,8 @@ NOTE="device machine, $GPU, not shared"
 # Each step is bounded so that one slow step leaves time for the rest; results are copied after each.
 timeout 200 node bench/index.js --evaluations 16 --repeats 5 --machine "$GPU" --note "$NOTE"
 cp -r bench/results "$OUT/"
+# With the argument "k16", the K-evaluation run alone (when little device time is left).
+[ "$1" = k16 ] && exit 0
 timeout 90 node bench/function-cost.js --rounds 7 --size 2048
 cp -r bench/results "$OUT/"
 timeout 90 node bench/index.js --only gpu --repeats 5 --machine "$GPU" --note "$NOTE"
